@@ -1,0 +1,37 @@
+# plaster: closed surface -> conforming all-hex mesh (plastering + energy merge + TetGen core).
+cmake_minimum_required(VERSION 3.20)
+project(plaster VERSION 0.1.0 LANGUAGES C CXX)  # C: VTK's find of HDF5/MPI needs it
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PLASTER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PLASTER_BUILD_BENCH "Build the benchmark executables" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy FiltersVerdict)
+find_package(OpenMesh REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+# GCC 12 reports Eigen fixed-size temporaries as maybe-uninitialized (false positive).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+
+add_subdirectory(mesher/core)   # plaster_core: HexMesh, hex element maths, quality (leaf)
+add_subdirectory(io)            # plaster_io: surfaces and hex meshes in and out  (-> core)
+add_subdirectory(mesher)        # plaster_mesher + the CLI                         (-> io, core)
+
+if(PLASTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,33 @@
+// Atomic output by write-then-rename (see atomic_file.h).
+#include "io/atomic_file.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+#include <system_error>
+#include <unistd.h>
+
+namespace plaster::io {
+
+void write_atomically(const std::filesystem::path& target,
+                      const std::function<void(const std::filesystem::path& tmp)>& write) {
+  namespace fs = std::filesystem;
+  // Same directory, so the rename is atomic on one filesystem; the pid keeps parallel runs apart.
+  // The temporary keeps the target's extension because some writers choose the format by it.
+  fs::path tmp = target;
+  tmp.replace_filename(fmt::format(".{}.{}.tmp{}", target.stem().string(), getpid(),
+                                   target.extension().string()));
+  try {
+    write(tmp);
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec) throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp.string(),
+                                                 target.string(), ec.message()));
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw;
+  }
+}
+
+}  // namespace plaster::io

@@ -1,0 +1,216 @@
+// Hex mesh VTK input and output (see hex_mesh_io.h).
+#include "io/hex_mesh_io.h"
+
+#include "io/atomic_file.h"
+#include "mesher/core/error.h"
+
+#include <fmt/format.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellTypes.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridReader.h>
+#include <vtkUnstructuredGridWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <cmath>
+
+namespace plaster::io {
+
+namespace {
+template <class T>
+using Ptr = vtkSmartPointer<T>;
+
+std::string extension_of(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Collects VTK error and warning messages of one algorithm instead of printing them.
+struct VtkMessages {
+  std::string text;
+  Ptr<vtkCallbackCommand> command = Ptr<vtkCallbackCommand>::New();
+  explicit VtkMessages(vtkObject* object) {
+    command->SetClientData(this);
+    command->SetCallback([](vtkObject*, unsigned long, void* self, void* message) {
+      auto& t = static_cast<VtkMessages*>(self)->text;
+      if (message && t.size() < 2000) t += (t.empty() ? "" : "; ") + std::string(static_cast<char*>(message));
+    });
+    object->AddObserver(vtkCommand::ErrorEvent, command);
+    object->AddObserver(vtkCommand::WarningEvent, command);
+  }
+};
+
+// Trims VTK's "ERROR: In file, line N\nvtkClass (0x...): " prefix to the message itself.
+std::string first_vtk_message(const std::string& text) {
+  const auto colon = text.find("): ");
+  std::string m = colon == std::string::npos ? text : text.substr(colon + 3);
+  while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
+  const auto newline = m.find('\n');
+  return newline == std::string::npos ? m : m.substr(0, newline);
+}
+
+Ptr<vtkUnstructuredGrid> read_grid(const std::filesystem::path& path) {
+  const std::string ext = extension_of(path);
+  Ptr<vtkUnstructuredGrid> grid;
+  std::string messages;
+  if (ext == ".vtu") {
+    auto reader = Ptr<vtkXMLUnstructuredGridReader>::New();
+    VtkMessages capture(reader);
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    grid = reader->GetOutput();
+    messages = capture.text;
+    if (reader->GetErrorCode() != 0 && messages.empty()) messages = "unreadable XML";
+  } else if (ext == ".vtk") {
+    auto reader = Ptr<vtkUnstructuredGridReader>::New();
+    VtkMessages capture(reader);
+    reader->SetFileName(path.c_str());
+    if (!reader->IsFileUnstructuredGrid()) {
+      throw InputError(fmt::format("{}: not a legacy VTK unstructured grid", path.string()));
+    }
+    reader->Update();
+    grid = reader->GetOutput();
+    messages = capture.text;
+  } else {
+    throw InputError(fmt::format("{}: unsupported mesh format '{}' (use .vtu or .vtk)",
+                                 path.string(), path.extension().string()));
+  }
+  if (!messages.empty() || !grid)
+    throw InputError(fmt::format("{}: cannot read: {}", path.string(),
+                                 first_vtk_message(messages)));
+  return grid;
+}
+}  // namespace
+
+HexMeshFile read_hex_mesh(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: no such file", path.string()));
+  if (fs::file_size(path, ec) == 0) throw InputError(fmt::format("{}: empty file", path.string()));
+
+  const Ptr<vtkUnstructuredGrid> grid = read_grid(path);
+  HexMeshFile out;
+  const vtkIdType n_points = grid->GetNumberOfPoints();
+  out.mesh.points.resize(n_points);
+  for (vtkIdType i = 0; i < n_points; ++i) {
+    double p[3];
+    grid->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw InputError(fmt::format("{}: point {} has a non-finite coordinate", path.string(), i));
+    out.mesh.points[i] = Vec3(p[0], p[1], p[2]);
+  }
+  // VTK_VOXEL orders its nodes lexicographically; this is the VTK hexahedron order of them.
+  static constexpr std::array<int, 8> kVoxelToHex = {0, 1, 3, 2, 4, 5, 7, 6};
+  const vtkIdType n_cells = grid->GetNumberOfCells();
+  for (vtkIdType c = 0; c < n_cells; ++c) {
+    const int type = grid->GetCellType(c);
+    if (type != VTK_HEXAHEDRON && type != VTK_VOXEL) {
+      ++out.other_cells[vtkCellTypes::GetClassNameFromTypeId(type)];
+      continue;
+    }
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    grid->GetCellPoints(c, n, ids);
+    if (n != 8) throw InputError(fmt::format("{}: hexahedron {} has {} nodes", path.string(), c, n));
+    Hex hex;
+    for (int i = 0; i < 8; ++i) {
+      const vtkIdType id = ids[type == VTK_VOXEL ? kVoxelToHex[i] : i];
+      if (id < 0 || id >= n_points)
+        throw InputError(fmt::format("{}: cell {} refers to missing point {}", path.string(), c, id));
+      hex[i] = static_cast<int>(id);
+    }
+    out.mesh.hexes.push_back(hex);
+  }
+  if (out.mesh.hexes.empty())
+    throw InputError(fmt::format("{}: no hexahedra ({} cells of other types)", path.string(),
+                                 n_cells));
+  return out;
+}
+
+namespace {
+Ptr<vtkDoubleArray> to_vtk_array(const NamedArray& a, std::size_t expected, const char* what) {
+  if (a.values.size() != expected)
+    throw std::invalid_argument(fmt::format("{} array '{}' has {} values for {} {}", what, a.name,
+                                            a.values.size(), expected, what));
+  auto array = Ptr<vtkDoubleArray>::New();
+  array->SetName(a.name.c_str());
+  array->SetNumberOfValues(static_cast<vtkIdType>(a.values.size()));
+  for (std::size_t i = 0; i < a.values.size(); ++i) array->SetValue(static_cast<vtkIdType>(i), a.values[i]);
+  return array;
+}
+
+Ptr<vtkUnstructuredGrid> to_vtk_grid(const HexMesh& mesh, const std::vector<NamedArray>& cell_arrays,
+                                     const std::vector<NamedArray>& point_arrays) {
+  auto points = Ptr<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
+
+  auto offsets = Ptr<vtkIdTypeArray>::New();
+  auto connectivity = Ptr<vtkIdTypeArray>::New();
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(mesh.hexes.size() + 1));
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(8 * mesh.hexes.size()));
+  for (std::size_t c = 0; c <= mesh.hexes.size(); ++c) offsets->SetValue(c, 8 * c);
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+    for (int i = 0; i < 8; ++i) connectivity->SetValue(8 * c + i, mesh.hexes[c][i]);
+  auto cells = Ptr<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+
+  auto grid = Ptr<vtkUnstructuredGrid>::New();
+  grid->SetPoints(points);
+  grid->SetCells(VTK_HEXAHEDRON, cells);
+  for (const NamedArray& a : cell_arrays)
+    grid->GetCellData()->AddArray(to_vtk_array(a, mesh.hexes.size(), "cell"));
+  for (const NamedArray& a : point_arrays)
+    grid->GetPointData()->AddArray(to_vtk_array(a, mesh.points.size(), "point"));
+  return grid;
+}
+}  // namespace
+
+void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
+                    const std::vector<NamedArray>& cell_arrays,
+                    const std::vector<NamedArray>& point_arrays) {
+  const std::string ext = extension_of(path);
+  if (ext != ".vtu" && ext != ".vtk")
+    throw InputError(fmt::format("{}: unsupported output format '{}' (use .vtu or .vtk)",
+                                 path.string(), path.extension().string()));
+  const Ptr<vtkUnstructuredGrid> grid = to_vtk_grid(mesh, cell_arrays, point_arrays);
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    int ok;
+    std::string messages;
+    if (ext == ".vtu") {
+      auto writer = Ptr<vtkXMLUnstructuredGridWriter>::New();
+      VtkMessages capture(writer);
+      writer->SetFileName(tmp.c_str());
+      writer->SetInputData(grid);
+      writer->SetDataModeToBinary();
+      writer->SetCompressorTypeToZLib();
+      ok = writer->Write();
+      messages = capture.text;
+    } else {
+      auto writer = Ptr<vtkUnstructuredGridWriter>::New();
+      VtkMessages capture(writer);
+      writer->SetFileName(tmp.c_str());
+      writer->SetInputData(grid);
+      writer->SetFileTypeToBinary();
+      ok = writer->Write();
+      messages = capture.text;
+    }
+    if (!ok || !messages.empty())
+      throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(),
+                                           first_vtk_message(messages)));
+  });
+}
+
+}  // namespace plaster::io

@@ -1,0 +1,37 @@
+// Reading and writing hexahedral meshes as VTK files (.vtu XML, .vtk legacy) through VTK.
+#pragma once
+
+#include "mesher/core/hex_mesh.h"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace plaster::io {
+
+/// A hex mesh as read from a file, with the cells that were not hexahedra counted by VTK type
+/// name (e.g. "vtkTetra" → 12) so callers can report them instead of dropping them silently.
+struct HexMeshFile {
+  HexMesh mesh;
+  std::map<std::string, std::size_t> other_cells;
+};
+
+/// Reads .vtu (XML) or .vtk (legacy) unstructured grids; VTK_HEXAHEDRON cells are kept, and
+/// VTK_VOXEL cells converted to hex node order. Throws InputError naming the file and the defect
+/// (missing, empty, unparsable, no hexahedra, node ids out of range, non-finite coordinates).
+HexMeshFile read_hex_mesh(const std::filesystem::path& path);
+
+/// A named per-cell or per-node array of doubles for output.
+struct NamedArray {
+  std::string name;
+  std::vector<double> values;
+};
+
+/// Writes `mesh` as .vtu (binary, zlib-compressed) or .vtk (legacy binary), chosen by extension,
+/// with the given cell and point arrays, atomically (temporary file, then rename).
+void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
+                    const std::vector<NamedArray>& cell_arrays = {},
+                    const std::vector<NamedArray>& point_arrays = {});
+
+}  // namespace plaster::io

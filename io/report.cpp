@@ -1,0 +1,53 @@
+// Quality summaries as JSON and text (see report.h).
+#include "io/report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace plaster::io {
+
+namespace {
+nlohmann::json histogram_json(const Histogram& h) {
+  nlohmann::json edges = nlohmann::json::array();
+  for (double e : h.edges) edges.push_back(std::isinf(e) ? nlohmann::json("inf") : nlohmann::json(e));
+  return {{"edges", edges}, {"counts", h.counts}};
+}
+}  // namespace
+
+nlohmann::json quality_json(const QualitySummary& s) {
+  return {
+      {"hexes", s.hexes},
+      {"nodes", s.nodes},
+      {"inverted", s.inverted},
+      {"inverted_corners", s.inverted_corners},
+      {"min_scaled_jacobian", s.min_scaled_jacobian},
+      {"mean_scaled_jacobian", s.mean_scaled_jacobian},
+      {"p01_scaled_jacobian", s.p01_scaled_jacobian},
+      {"p05_scaled_jacobian", s.p05_scaled_jacobian},
+      {"p25_scaled_jacobian", s.p25_scaled_jacobian},
+      {"median_scaled_jacobian", s.median_scaled_jacobian},
+      {"mean_corner_condition", s.mean_corner_condition},
+      {"max_corner_condition", s.max_corner_condition},
+      {"volume", s.volume},
+      {"histogram",
+       {{"scaled_jacobian", histogram_json(s.scaled_jacobian_histogram)},
+        {"corner_condition", histogram_json(s.corner_condition_histogram)}}},
+  };
+}
+
+std::string quality_text(const QualitySummary& s) {
+  std::string t;
+  t += fmt::format("hexes                    {}\n", s.hexes);
+  t += fmt::format("nodes                    {}\n", s.nodes);
+  t += fmt::format("inverted hexes           {} ({} corners)\n", s.inverted, s.inverted_corners);
+  t += fmt::format("scaled Jacobian          min {:.4f}  p1 {:.4f}  p5 {:.4f}  median {:.4f}  mean {:.4f}\n",
+                   s.min_scaled_jacobian, s.p01_scaled_jacobian, s.p05_scaled_jacobian,
+                   s.median_scaled_jacobian, s.mean_scaled_jacobian);
+  t += fmt::format("corner condition (3=best) mean {:.4f}  max {:.4f}  (non-inverted corners)\n",
+                   s.mean_corner_condition, s.max_corner_condition);
+  t += fmt::format("volume                   {:.6g}\n", s.volume);
+  return t;
+}
+
+}  // namespace plaster::io

@@ -1,0 +1,16 @@
+// The CLI's subcommands: each registers its options on the app and runs when selected.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace plaster::cli {
+
+/// A subcommand's action; returns the process exit code (0 ok; errors are thrown).
+using Action = std::function<int()>;
+
+/// `plaster quality MESH [--json]`.
+Action add_quality_command(CLI::App& app);
+
+}  // namespace plaster::cli

@@ -1,0 +1,134 @@
+// Knupp node-Jacobian quality metrics of hexahedra (see quality.h).
+#include "mesher/core/quality.h"
+
+#include "mesher/core/hex_element.h"
+
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace plaster {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Nearest-rank percentile of sorted values, p in [0, 100].
+double percentile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return 0;
+  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * sorted.size()));
+  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
+}
+
+Histogram make_histogram(std::vector<double> edges) {
+  Histogram h;
+  h.counts.assign(edges.size() - 1, 0);
+  h.edges = std::move(edges);
+  return h;
+}
+
+void add_to_histogram(Histogram& h, double v) {
+  const auto it = std::upper_bound(h.edges.begin(), h.edges.end(), v);
+  auto bin = static_cast<std::ptrdiff_t>(it - h.edges.begin()) - 1;
+  bin = std::clamp<std::ptrdiff_t>(bin, 0, static_cast<std::ptrdiff_t>(h.counts.size()) - 1);
+  ++h.counts[bin];
+}
+}  // namespace
+
+double corner_scaled_jacobian(const Mat3& a) {
+  const double lengths = a.col(0).norm() * a.col(1).norm() * a.col(2).norm();
+  if (!(lengths > 0)) return 0;
+  return std::clamp(a.determinant() / lengths, -1.0, 1.0);
+}
+
+double corner_condition_number(const Mat3& a) {
+  const double det = a.determinant();
+  if (!(det > 0)) return kInf;
+  // |A⁻¹|_F = |adj A|_F / det A, and the adjugate's rows are cross products of A's columns.
+  const double adj = std::sqrt(a.col(1).cross(a.col(2)).squaredNorm() +
+                               a.col(2).cross(a.col(0)).squaredNorm() +
+                               a.col(0).cross(a.col(1)).squaredNorm());
+  return a.norm() * adj / det;
+}
+
+double hex_scaled_jacobian(const HexPoints& x) {
+  double m = kInf;
+  for (int c = 0; c < 8; ++c) m = std::min(m, corner_scaled_jacobian(corner_jacobian(x, c)));
+  return m;
+}
+
+double hex_condition(const HexPoints& x) {
+  double m = 0;
+  for (int c = 0; c < 8; ++c) m = std::max(m, corner_condition_number(corner_jacobian(x, c)));
+  return m / 3.0;
+}
+
+bool hex_is_inverted(const HexPoints& x) {
+  for (int c = 0; c < 8; ++c)
+    if (!(corner_jacobian(x, c).determinant() > 0)) return true;
+  return false;
+}
+
+HexQualityArrays hex_quality_arrays(const HexMesh& mesh) {
+  HexQualityArrays q;
+  q.scaled_jacobian.resize(mesh.hexes.size());
+  q.condition.resize(mesh.hexes.size());
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
+    const HexPoints x = hex_points(mesh, c);
+    q.scaled_jacobian[c] = hex_scaled_jacobian(x);
+    q.condition[c] = hex_condition(x);
+  }
+  return q;
+}
+
+QualitySummary summarize_quality(const HexMesh& mesh) {
+  QualitySummary s;
+  s.hexes = mesh.hexes.size();
+  s.nodes = mesh.points.size();
+  s.scaled_jacobian_histogram = make_histogram(
+      {-1.0, -0.9, -0.8, -0.7, -0.6, -0.5, -0.4, -0.3, -0.2, -0.1, 0.0,
+       0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0});
+  s.corner_condition_histogram =
+      make_histogram({3.0, 3.1, 3.2, 3.3, 3.5, 3.75, 4.0, 4.5, 5.0, 6.0, 8.0, 10.0, 20.0, kInf});
+  if (mesh.hexes.empty()) return s;
+
+  std::vector<double> sj(mesh.hexes.size());
+  double kappa_sum = 0;
+  std::size_t kappa_count = 0;
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
+    const HexPoints x = hex_points(mesh, c);
+    double min_sj = kInf;
+    bool inverted = false;
+    for (int k = 0; k < 8; ++k) {
+      const Mat3 a = corner_jacobian(x, k);
+      min_sj = std::min(min_sj, corner_scaled_jacobian(a));
+      const double kappa = corner_condition_number(a);
+      if (kappa == kInf) {
+        inverted = true;
+        ++s.inverted_corners;
+        continue;
+      }
+      kappa_sum += kappa;
+      ++kappa_count;
+      s.max_corner_condition = std::max(s.max_corner_condition, kappa);
+      add_to_histogram(s.corner_condition_histogram, kappa);
+    }
+    s.inverted += inverted;
+    sj[c] = min_sj;
+    add_to_histogram(s.scaled_jacobian_histogram, min_sj);
+    s.volume += hex_volume(x);
+  }
+  s.mean_corner_condition = kappa_count ? kappa_sum / kappa_count : 0;
+  double sj_sum = 0;
+  for (double v : sj) sj_sum += v;
+  s.mean_scaled_jacobian = sj_sum / sj.size();
+  std::sort(sj.begin(), sj.end());
+  s.min_scaled_jacobian = sj.front();
+  s.p01_scaled_jacobian = percentile(sj, 1);
+  s.p05_scaled_jacobian = percentile(sj, 5);
+  s.p25_scaled_jacobian = percentile(sj, 25);
+  s.median_scaled_jacobian = percentile(sj, 50);
+  return s;
+}
+
+}  // namespace plaster

@@ -1,0 +1,43 @@
+// Test helper: run a shell command (see run_command.h).
+#include "tests/support/run_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace plaster::test {
+
+namespace {
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+CommandResult run_command(const std::string& command) {
+  namespace fs = std::filesystem;
+  static int counter = 0;
+  const fs::path base = fs::temp_directory_path() /
+                        ("plaster-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+  const std::string out = base.string() + ".out", err = base.string() + ".err";
+  const int status = std::system((command + " </dev/null >" + out + " 2>" + err).c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+std::string bin(const std::string& name) { return std::string(PLASTER_BIN_DIR) + "/" + name; }
+
+std::string source(const std::string& relative) {
+  return std::string(PLASTER_SOURCE_DIR) + "/" + relative;
+}
+
+}  // namespace plaster::test

@@ -1,0 +1,22 @@
+// Test helper: run a shell command, capturing exit code, stdout and stderr.
+#pragma once
+
+#include <string>
+
+namespace plaster::test {
+
+struct CommandResult {
+  int exit_code = -1;  ///< the process's exit status, or -1 if it did not exit normally
+  std::string out, err;
+};
+
+/// Runs `command` through /bin/sh; stdin is /dev/null.
+CommandResult run_command(const std::string& command);
+
+/// The path of a built executable, e.g. bin("plaster").
+std::string bin(const std::string& name);
+
+/// A path under the source tree, e.g. source("models/cube.stl").
+std::string source(const std::string& relative);
+
+}  // namespace plaster::test

@@ -1,0 +1,183 @@
+// `plaster quality` end to end: agreement with an independent computation on gmsh's hex meshes,
+// with and without inverted elements, and exit codes on bad input.
+#include "tests/support/random_hex.h"
+#include "tests/support/run_command.h"
+#include "tests/support/vtk_reference.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+using namespace plaster;
+namespace fs = std::filesystem;
+
+namespace {
+// Quality of a mesh computed without plaster's core: Verdict (through VTK) per hex, and the mean
+// corner condition number from singular values, with corners found from the local coordinates
+// of the VTK hexahedron rather than from plaster's corner table.
+struct Reference {
+  std::size_t hexes = 0, inverted = 0;
+  double min_sj = 1e300, mean_sj = 0, mean_kappa = 0, max_kappa = 0;
+};
+
+Reference reference_quality(const HexMesh& m) {
+  static const int local[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                  {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  Reference r;
+  r.hexes = m.hexes.size();
+  double kappa_sum = 0;
+  std::size_t kappa_count = 0;
+  for (std::size_t c = 0; c < m.hexes.size(); ++c) {
+    const HexPoints x = hex_points(m, c);
+    const double sj = test::vtk_hex_scaled_jacobian(x);
+    r.min_sj = std::min(r.min_sj, sj);
+    r.mean_sj += sj;
+    bool inverted = false;
+    for (int i = 0; i < 8; ++i) {
+      Mat3 a;
+      int parity = 1;
+      for (int axis = 0; axis < 3; ++axis) {
+        for (int j = 0; j < 8; ++j) {
+          bool neighbour = local[j][axis] != local[i][axis];
+          for (int b = 0; b < 3; ++b) neighbour &= b == axis || local[j][b] == local[i][b];
+          if (neighbour) a.col(axis) = x.col(j) - x.col(i);
+        }
+        parity *= local[i][axis] ? -1 : 1;
+      }
+      if (!(parity * a.determinant() > 0)) {
+        inverted = true;
+        continue;
+      }
+      const Vec3 s = Eigen::JacobiSVD<Mat3>(a).singularValues();
+      const double kappa = s.norm() * s.cwiseInverse().norm();
+      kappa_sum += kappa;
+      ++kappa_count;
+      r.max_kappa = std::max(r.max_kappa, kappa);
+    }
+    r.inverted += inverted;
+  }
+  r.mean_sj /= r.hexes;
+  r.mean_kappa = kappa_sum / kappa_count;
+  return r;
+}
+
+nlohmann::json quality_json_of(const std::string& mesh) {
+  const auto r = test::run_command(test::bin("plaster") + " quality --json " + mesh);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+void expect_agreement(const nlohmann::json& j, const Reference& ref) {
+  EXPECT_EQ(j["hexes"].get<std::size_t>(), ref.hexes);
+  EXPECT_EQ(j["inverted"].get<std::size_t>(), ref.inverted);
+  EXPECT_NEAR(j["min_scaled_jacobian"].get<double>(), ref.min_sj, 1e-9);
+  EXPECT_NEAR(j["mean_scaled_jacobian"].get<double>(), ref.mean_sj, 1e-9);
+  EXPECT_NEAR(j["mean_corner_condition"].get<double>(), ref.mean_kappa, 1e-9);
+  EXPECT_NEAR(j["max_corner_condition"].get<double>(), ref.max_kappa, 1e-9 * ref.max_kappa);
+  std::size_t total = 0;
+  for (auto c : j["histogram"]["scaled_jacobian"]["counts"]) total += c.get<std::size_t>();
+  EXPECT_EQ(total, ref.hexes);
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("plaster-cli-test-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+}  // namespace
+
+TEST(QualityCommand, AgreesWithIndependentComputationOnGmshHexMesh) {
+  const std::string mesh = test::source("models/sphere_hex.vtk");
+  const nlohmann::json j = quality_json_of(mesh);
+  const test::VtkGrid grid = test::vtk_read_grid(mesh);
+  ASSERT_GT(grid.mesh.hexes.size(), 1000u);
+  expect_agreement(j, reference_quality(grid.mesh));
+  EXPECT_EQ(j["nodes"].get<std::size_t>(), grid.mesh.points.size());
+  EXPECT_EQ(j["inverted"].get<int>(), 0);
+}
+
+TEST(QualityCommand, AgreesOnAMeshWithInvertedElements) {
+  // gmsh's hex mesh with a few interior nodes pushed far enough to invert their hexes.
+  test::VtkGrid grid = test::vtk_read_grid(test::source("models/sphere_hex.vtk"));
+  HexMesh& m = grid.mesh;
+  for (int k = 0; k < 5; ++k) {
+    const Hex& h = m.hexes[k * 997];
+    m.points[h[6]] = m.points[h[0]] + 0.3 * (m.points[h[0]] - m.points[h[6]]);
+  }
+  const fs::path path = scratch("inverted.vtk");
+  test::vtk_write_legacy(path, m);
+  const Reference ref = reference_quality(test::vtk_read_grid(path).mesh);  // as stored in the file
+  ASSERT_GE(ref.inverted, 5u);
+  const nlohmann::json j = quality_json_of(path);
+  expect_agreement(j, ref);
+  EXPECT_LT(j["min_scaled_jacobian"].get<double>(), 0);
+  EXPECT_GT(j["inverted_corners"].get<int>(), 0);
+}
+
+TEST(QualityCommand, TextOutputNamesTheKeyNumbers) {
+  const auto r = test::run_command(test::bin("plaster") + " quality " +
+                                   test::source("models/sphere_hex.vtk"));
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("scaled Jacobian"), std::string::npos);
+  EXPECT_NE(r.out.find("corner condition"), std::string::npos);
+}
+
+TEST(QualityCommand, WarnsAboutCellsThatAreNotHexahedra) {
+  const fs::path path = scratch("mixed.vtk");
+  std::ofstream(path) << "# vtk DataFile Version 2.0\nmixed\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                         "POINTS 9 double\n0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1 2 0 0\n"
+                         "CELLS 2 14\n8 0 1 2 3 4 5 6 7\n4 1 8 2 5\nCELL_TYPES 2\n12\n10\n";
+  const auto r = test::run_command(test::bin("plaster") + " quality --json " + path.string());
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.err.find("vtkTetra"), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["other_cell_count"].get<int>(), 1);
+}
+
+TEST(QualityCommand, BadInputExitsTwoNamingFileAndDefect) {
+  const std::string plaster = test::bin("plaster");
+  auto r = test::run_command(plaster + " quality /no/such/mesh.vtu");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/no/such/mesh.vtu: no such file"), std::string::npos) << r.err;
+
+  const fs::path garbage = scratch("garbage.vtu");
+  std::ofstream(garbage) << "\x01\x02 not a mesh";
+  r = test::run_command(plaster + " quality " + garbage.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("garbage.vtu"), std::string::npos) << r.err;
+
+  const fs::path surface = test::source("models/cube.stl");
+  r = test::run_command(plaster + " quality " + surface.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unsupported mesh format"), std::string::npos) << r.err;
+
+  r = test::run_command(plaster + " quality");
+  EXPECT_EQ(r.exit_code, 2);
+  r = test::run_command(plaster + " frobnicate");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(QualityCommand, HelpExitsZero) {
+  const auto r = test::run_command(test::bin("plaster") + " quality --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--json"), std::string::npos);
+}
+
+TEST(QualityCommand, OutputCarriesPerHexQualityArrays) {
+  const fs::path out = scratch("annotated.vtu");
+  const std::string mesh = test::source("models/sphere_hex.vtk");
+  const auto r = test::run_command(test::bin("plaster") + " quality " + mesh + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test::VtkGrid grid = test::vtk_read_grid(out);
+  const std::vector<double> sj = test::vtk_read_cell_array(out, "scaled_jacobian");
+  const std::vector<double> condition = test::vtk_read_cell_array(out, "condition");
+  ASSERT_EQ(sj.size(), grid.mesh.hexes.size());
+  for (std::size_t c = 0; c < sj.size(); c += 37) {
+    const HexPoints x = hex_points(grid.mesh, c);
+    EXPECT_NEAR(sj[c], test::vtk_hex_scaled_jacobian(x), 1e-9);
+    EXPECT_NEAR(condition[c], test::vtk_hex_condition(x), 1e-9 * condition[c]);
+  }
+}

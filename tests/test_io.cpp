@@ -1,0 +1,224 @@
+// IO: hex mesh VTU/VTK round trips, atomic writes, every surface format, and read errors.
+#include "io/hex_mesh_io.h"
+#include "io/surface_io.h"
+#include "mesher/core/error.h"
+#include "mesher/core/quality.h"
+#include "tests/support/random_hex.h"
+#include "tests/support/run_command.h"
+#include "tests/support/vtk_reference.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <cctype>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <random>
+
+using namespace plaster;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("plaster-io-test-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+HexMesh jittered_grid() {
+  HexMesh m = test::grid_mesh(3, 3, 2);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  for (Vec3& p : m.points) p += Vec3(u(rng), u(rng), u(rng));
+  return m;
+}
+
+// Euler characteristic V − E + F of a surface; 2 − 2g for one closed orientable component.
+long euler_characteristic(const SurfaceMesh& m) {
+  return static_cast<long>(m.n_vertices()) - static_cast<long>(m.n_edges()) +
+         static_cast<long>(m.n_faces());
+}
+
+bool is_closed(const SurfaceMesh& m) {
+  for (auto h : m.halfedges())
+    if (m.is_boundary(h)) return false;
+  return true;
+}
+}  // namespace
+
+TEST(HexMeshIo, VtuRoundTripKeepsPointsCellsAndArrays) {
+  const HexMesh m = jittered_grid();
+  const auto q = hex_quality_arrays(m);
+  const fs::path path = scratch("grid.vtu");
+  io::write_hex_mesh(path, m, {{"scaled_jacobian", q.scaled_jacobian}, {"condition", q.condition}});
+  // Read back through VTK directly and through plaster's reader.
+  for (const HexMesh& back : {test::vtk_read_grid(path).mesh, io::read_hex_mesh(path).mesh}) {
+    ASSERT_EQ(back.points.size(), m.points.size());
+    ASSERT_EQ(back.hexes, m.hexes);
+    for (std::size_t i = 0; i < m.points.size(); ++i) EXPECT_EQ(back.points[i], m.points[i]);
+  }
+  EXPECT_EQ(test::vtk_read_cell_array(path, "scaled_jacobian"), q.scaled_jacobian);
+  EXPECT_EQ(test::vtk_read_cell_array(path, "condition"), q.condition);
+}
+
+TEST(HexMeshIo, LegacyVtkRoundTrip) {
+  const HexMesh m = jittered_grid();
+  const fs::path path = scratch("grid.vtk");
+  io::write_hex_mesh(path, m);
+  const HexMesh back = test::vtk_read_grid(path).mesh;
+  EXPECT_EQ(back.hexes, m.hexes);
+  for (std::size_t i = 0; i < m.points.size(); ++i) EXPECT_EQ(back.points[i], m.points[i]);
+}
+
+TEST(HexMeshIo, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
+  const HexMesh m = jittered_grid();
+  const fs::path path = scratch("kept.vtu");
+  io::write_hex_mesh(path, m);
+  const auto size_before = fs::file_size(path);
+  // A cell array of the wrong length makes the write fail before anything reaches `path`.
+  EXPECT_THROW(io::write_hex_mesh(path, m, {{"bad", {1.0, 2.0}}}), std::exception);
+  EXPECT_EQ(fs::file_size(path), size_before);
+  const fs::path fresh = scratch("never.vtu");
+  EXPECT_THROW(io::write_hex_mesh(fresh, m, {{"bad", {1.0}}}), std::exception);
+  EXPECT_FALSE(fs::exists(fresh));
+  for (const auto& entry : fs::directory_iterator(path.parent_path()))
+    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+  EXPECT_THROW(io::write_hex_mesh(scratch("no/such/dir/x.vtu"), m), std::exception);
+}
+
+TEST(HexMeshIo, OtherCellTypesAreCountedNotDropped) {
+  const fs::path path = scratch("mixed.vtk");
+  write_text(path,
+             "# vtk DataFile Version 2.0\nmixed\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+             "POINTS 9 double\n0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1 2 0 0\n"
+             "CELLS 2 14\n8 0 1 2 3 4 5 6 7\n4 1 8 2 5\nCELL_TYPES 2\n12\n10\n");
+  const io::HexMeshFile f = io::read_hex_mesh(path);
+  EXPECT_EQ(f.mesh.hexes.size(), 1u);
+  ASSERT_EQ(f.other_cells.size(), 1u);
+  EXPECT_EQ(f.other_cells.begin()->first, "vtkTetra");
+  EXPECT_EQ(f.other_cells.begin()->second, 1u);
+}
+
+TEST(HexMeshIo, ReadErrorsNameTheDefect) {
+  const auto message = [](const fs::path& p) {
+    try {
+      io::read_hex_mesh(p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no InputError");
+  };
+  EXPECT_NE(message(scratch("missing.vtu")).find("no such file"), std::string::npos);
+  write_text(scratch("empty.vtu"), "");
+  EXPECT_NE(message(scratch("empty.vtu")).find("empty file"), std::string::npos);
+  write_text(scratch("garbage.vtu"), "this is not XML at all\n");
+  EXPECT_NE(message(scratch("garbage.vtu")).find("cannot read"), std::string::npos);
+  write_text(scratch("garbage.vtk"), "# vtk DataFile Version 2.0\nnope\n");
+  EXPECT_NE(message(scratch("garbage.vtk")).find("garbage.vtk"), std::string::npos);
+  write_text(scratch("mesh.xyz"), "1 2 3\n");
+  EXPECT_NE(message(scratch("mesh.xyz")).find("unsupported mesh format"), std::string::npos);
+  const fs::path tets = scratch("tets.vtk");
+  write_text(tets, "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                   "POINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\n"
+                   "CELL_TYPES 1\n10\n");
+  EXPECT_NE(message(tets).find("no hexahedra"), std::string::npos);
+  const fs::path bad_id = scratch("bad_id.vtk");
+  write_text(bad_id, "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                     "POINTS 2 double\n0 0 0 1 0 0\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\n"
+                     "CELL_TYPES 1\n12\n");
+  EXPECT_NE(message(bad_id).find("bad_id.vtk"), std::string::npos);
+}
+
+struct SurfaceCase {
+  std::string file;
+  long euler;
+  bool quads;
+};
+
+class SurfaceFormats : public ::testing::TestWithParam<SurfaceCase> {};
+
+TEST_P(SurfaceFormats, ReadsAClosedSurfaceOfTheRightTopology) {
+  const SurfaceCase& c = GetParam();
+  const SurfaceMesh m = io::read_surface(test::source(c.file));
+  EXPECT_GT(m.n_faces(), 100u);
+  EXPECT_TRUE(is_closed(m)) << c.file;
+  EXPECT_EQ(euler_characteristic(m), c.euler) << c.file;
+  for (auto f : m.faces()) ASSERT_EQ(m.valence(f), c.quads ? 4u : 3u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ModelsAndData, SurfaceFormats,
+    ::testing::Values(SurfaceCase{"models/cube.stl", 2, false},
+                      SurfaceCase{"tests/data/cube_binary.stl", 2, false},
+                      SurfaceCase{"models/cube.off", 2, false},
+                      SurfaceCase{"models/cube_quads.off", 2, true},
+                      SurfaceCase{"models/torus.off", 0, false},
+                      SurfaceCase{"models/torus.stl", 0, false},
+                      SurfaceCase{"tests/data/sphere.obj", 2, false},
+                      SurfaceCase{"tests/data/sphere.ply", 2, false}),
+    [](const auto& info) {
+      std::string name = std::filesystem::path(info.param.file).filename().string();
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+TEST(SurfaceIo, AsciiAndBinaryStlOfTheSameModelAgree) {
+  const SurfaceMesh ascii = io::read_surface(test::source("models/cube.stl"));
+  const SurfaceMesh binary = io::read_surface(test::source("tests/data/cube_binary.stl"));
+  EXPECT_EQ(ascii.n_faces(), binary.n_faces());
+  EXPECT_EQ(ascii.n_vertices(), binary.n_vertices());
+}
+
+TEST(SurfaceIo, UpperCaseExtensionIsAccepted) {
+  const fs::path upper = scratch("CUBE.STL");
+  fs::copy_file(test::source("models/cube.stl"), upper, fs::copy_options::overwrite_existing);
+  EXPECT_GT(io::read_surface(upper).n_faces(), 100u);
+}
+
+TEST(SurfaceIo, WriteThenReadKeepsTheSurface) {
+  const SurfaceMesh m = io::read_surface(test::source("models/torus.off"));
+  for (const char* name : {"t.off", "t.obj", "t.ply", "t.stl"}) {
+    io::write_surface(scratch(name), m);
+    const SurfaceMesh back = io::read_surface(scratch(name));
+    EXPECT_EQ(back.n_faces(), m.n_faces()) << name;
+    EXPECT_EQ(back.n_vertices(), m.n_vertices()) << name;
+  }
+}
+
+TEST(SurfaceIo, ReadErrorsNameTheDefect) {
+  const auto message = [](const fs::path& p) {
+    try {
+      io::read_surface(p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no InputError");
+  };
+  EXPECT_NE(message(scratch("missing.stl")).find("no such file"), std::string::npos);
+  write_text(scratch("empty.stl"), "");
+  EXPECT_NE(message(scratch("empty.stl")).find("empty file"), std::string::npos);
+  write_text(scratch("surface.xyz"), "1 2 3\n");
+  EXPECT_NE(message(scratch("surface.xyz")).find("unsupported surface format"), std::string::npos);
+  write_text(scratch("garbage.off"), "OFF\nthis is not a count\n");
+  EXPECT_NE(message(scratch("garbage.off")).find("garbage.off"), std::string::npos);
+  write_text(scratch("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+  EXPECT_NE(message(scratch("nofaces.off")).find("no faces could be read"), std::string::npos);
+  // Binary PLY keeps raw floats, so a NaN coordinate reaches the reader's own check.
+  {
+    std::ofstream ply(scratch("nan.ply"), std::ios::binary);
+    ply << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+           "property float y\nproperty float z\nelement face 1\n"
+           "property list uchar int vertex_indices\nend_header\n";
+    const float xyz[9] = {0, 0, 0, std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, 1, 0};
+    ply.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
+    const unsigned char n = 3;
+    const std::int32_t ids[3] = {0, 1, 2};
+    ply.write(reinterpret_cast<const char*>(&n), 1);
+    ply.write(reinterpret_cast<const char*>(ids), sizeof ids);
+  }
+  EXPECT_NE(message(scratch("nan.ply")).find("non-finite"), std::string::npos);
+}
