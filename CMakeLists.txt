@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(PLASTER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PLASTER_BUILD_BENCH "Build the benchmark executables" ON)
+# The set-up script builds on the machine that runs plaster, so tuning for it is safe; the energy
+# merge's 8-lane Gauss-point arithmetic runs ~1.7× faster with AVX2/AVX-512 than with SSE2.
+option(PLASTER_NATIVE "Compile for this machine's CPU (-march=native)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy FiltersVerdict)
@@ -22,6 +25,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+if(PLASTER_NATIVE)
+  add_compile_options(-march=native)
+endif()
 # GCC 12 reports Eigen fixed-size temporaries as maybe-uninitialized (false positive).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-maybe-uninitialized)
@@ -29,9 +35,16 @@ endif()
 
 add_subdirectory(mesher/core)   # plaster_core: HexMesh, hex element maths, quality (leaf)
 add_subdirectory(io)            # plaster_io: surfaces and hex meshes in and out  (-> core)
+add_subdirectory(merge)         # plaster_merge: energy-based merge of hexes       (-> core)
 add_subdirectory(mesher)        # plaster_mesher + the CLI                         (-> io, core)
 
+if(PLASTER_BUILD_TESTS OR PLASTER_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
 if(PLASTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(PLASTER_BUILD_BENCH)
+  add_subdirectory(tests/bench)
 endif()

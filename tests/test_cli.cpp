@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 
 using namespace plaster;
 namespace fs = std::filesystem;
@@ -180,4 +181,74 @@ TEST(QualityCommand, OutputCarriesPerHexQualityArrays) {
     EXPECT_NEAR(sj[c], test::vtk_hex_scaled_jacobian(x), 1e-9);
     EXPECT_NEAR(condition[c], test::vtk_hex_condition(x), 1e-9 * condition[c]);
   }
+}
+
+namespace {
+HexMesh two_hexes(const HexPoints& a, const HexPoints& b) {
+  HexMesh m;
+  for (int c = 0; c < 2; ++c) {
+    Hex h;
+    for (int i = 0; i < 8; ++i) {
+      h[i] = static_cast<int>(m.points.size());
+      m.points.push_back((c == 0 ? a : b).col(i));
+    }
+    m.hexes.push_back(h);
+  }
+  return m;
+}
+}  // namespace
+
+TEST(MergeCommand, WritesTwoValidHexesSharingFourNodesAndReportsEnergies) {
+  std::mt19937 rng(21);
+  for (int t = 0; t < 6; ++t) {
+    const auto [a, b] = test::random_hex_pair(rng, static_cast<test::Placement>(t % 3));
+    const fs::path pair = scratch("pair.vtk"), out = scratch("merged.vtu");
+    fs::remove(out);
+    test::vtk_write_legacy(pair, two_hexes(a, b));
+    const auto r = test::run_command(test::bin("plaster") + " merge " + pair.string() + " -o " +
+                                     out.string() + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["pairing_energies"].size(), 24u);
+    const double chosen = j["pairing_energies"][j["pairing"].get<int>()].get<double>();
+    for (const auto& e : j["pairing_energies"])
+      if (!e.is_null()) EXPECT_LE(chosen, e.get<double>());
+    const auto& history = j["cg_energy_history"];
+    ASSERT_GE(history.size(), 1u);
+    for (std::size_t k = 1; k < history.size(); ++k)
+      EXPECT_LE(history[k].get<double>(), history[k - 1].get<double>());
+    // Independent check of the written file: 2 hexes, 12 nodes, 4 shared, Verdict SJ > 0.
+    const test::VtkGrid grid = test::vtk_read_grid(out);
+    ASSERT_EQ(grid.mesh.hexes.size(), 2u);
+    EXPECT_EQ(grid.mesh.points.size(), 12u);
+    int shared = 0;
+    for (int x : grid.mesh.hexes[0])
+      shared += std::count(grid.mesh.hexes[1].begin(), grid.mesh.hexes[1].end(), x);
+    EXPECT_EQ(shared, 4);
+    for (std::size_t c = 0; c < 2; ++c)
+      EXPECT_GT(test::vtk_hex_scaled_jacobian(hex_points(grid.mesh, c)), 0.0);
+  }
+}
+
+TEST(MergeCommand, AnythingButTwoValidHexesExitsTwoWithoutOutput) {
+  const std::string plaster = test::bin("plaster");
+  const fs::path out = scratch("never.vtu");
+  fs::remove(out);
+  // Three hexes.
+  const fs::path three = scratch("three.vtk");
+  test::vtk_write_legacy(three, test::grid_mesh(3, 1, 1));
+  auto r = test::run_command(plaster + " merge " + three.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("exactly two hexahedra"), std::string::npos) << r.err;
+  // One inverted hex.
+  HexMesh pair = test::grid_mesh(2, 1, 1);
+  std::swap_ranges(pair.hexes[1].begin(), pair.hexes[1].begin() + 4, pair.hexes[1].begin() + 4);
+  const fs::path inverted = scratch("inverted_pair.vtk");
+  test::vtk_write_legacy(inverted, pair);
+  r = test::run_command(plaster + " merge " + inverted.string() + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("inverted"), std::string::npos) << r.err;
+  r = test::run_command(plaster + " merge /no/such/pair.vtu -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
 }

@@ -10,7 +10,10 @@ namespace plaster::cli {
 /// A subcommand's action; returns the process exit code (0 ok; errors are thrown).
 using Action = std::function<int()>;
 
-/// `plaster quality MESH [--json]`.
+/// `plaster quality MESH [--json] [-o OUT]`.
 Action add_quality_command(CLI::App& app);
+
+/// `plaster merge PAIR -o MERGED [--json]`.
+Action add_merge_command(CLI::App& app);
 
 }  // namespace plaster::cli

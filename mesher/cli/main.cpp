@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommands({})[before], std::move(action));
   };
   add(&plaster::cli::add_quality_command);
+  add(&plaster::cli::add_merge_command);
 
   try {
     app.parse(argc, argv);

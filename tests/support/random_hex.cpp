@@ -27,6 +27,36 @@ HexPoints random_valid_hex(std::mt19937& rng, double jitter) {
   }
 }
 
+std::pair<HexPoints, HexPoints> random_hex_pair(std::mt19937& rng, Placement placement) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+  const auto rotation = [&] {
+    return Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+  };
+  const auto jittered_cube = [&] {
+    HexPoints x;
+    for (int i = 0; i < 8; ++i) x.col(i) = 0.5 * kHexNodeLocal[i] + 0.1 * Vec3(u(rng), u(rng), u(rng));
+    return x;
+  };
+  const double lo[] = {1.1, 0.95, 0.5}, hi[] = {1.5, 1.05, 0.9};
+  const int k = static_cast<int>(placement);
+  for (;;) {
+    HexPoints a = jittered_cube(), b = jittered_cube();
+    const Mat3 rb = rotation();
+    const double sb = 0.8 + 0.45 * unit(rng);
+    const Vec3 direction = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Vec3 centre_b = (lo[k] + (hi[k] - lo[k]) * unit(rng)) * direction;
+    const Mat3 r = rotation();
+    const double s = std::exp(2.0 * u(rng));
+    const Vec3 t = 10.0 * Vec3(u(rng), u(rng), u(rng));
+    for (int i = 0; i < 8; ++i) {
+      b.col(i) = sb * (rb * b.col(i)) + centre_b;
+      a.col(i) = s * (r * a.col(i)) + t;
+      b.col(i) = s * (r * b.col(i)) + t;
+    }
+    if (!hex_is_inverted(a) && !hex_is_inverted(b)) return {a, b};
+  }
+}
+
 HexMesh grid_mesh(int nx, int ny, int nz) {
   HexMesh m;
   const auto id = [&](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };

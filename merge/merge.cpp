@@ -1,0 +1,272 @@
+// Energy-based merge of hexahedra (see merge.h).
+#include "merge/merge.h"
+
+#include "mesher/core/hex_element.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace plaster::merge {
+
+const char* to_string(FaceChoice c) {
+  switch (c) {
+    case FaceChoice::signal: return "signal";
+    case FaceChoice::closest_centres: return "closest_centres";
+    case FaceChoice::all_face_pairs: return "all_face_pairs";
+  }
+  return "unknown";
+}
+
+const char* to_string(MergeStatus s) {
+  switch (s) {
+    case MergeStatus::merged: return "merged";
+    case MergeStatus::invalid_input: return "invalid_input";
+    case MergeStatus::no_valid_pairing: return "no_valid_pairing";
+  }
+  return "unknown";
+}
+
+namespace {
+double cell_size(const HexPoints& x) {
+  return (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm();
+}
+
+Vec3 face_centre(const HexPoints& x, int face) {
+  Vec3 c = Vec3::Zero();
+  for (int i : kHexFaces[face]) c += x.col(i);
+  return c / 4;
+}
+
+// The face of x that the direction from its centre towards `target` leaves through: the paper's
+// B = O + εA, with ε chosen so that B lies 5% of the cell's size from O whatever |A| is.
+std::optional<int> signal_face(const HexPoints& x, const Vec3& target) {
+  const Vec3 o = hex_centre(x);
+  const Vec3 towards = (target - o).normalized();
+  const auto b = map_to_local(x, o + 0.05 * cell_size(x) * towards, 1e-10);
+  if (!b) return std::nullopt;
+  Eigen::Index axis;
+  b->cwiseAbs().maxCoeff(&axis);
+  return static_cast<int>(2 * axis + ((*b)(axis) > 0 ? 1 : 0));
+}
+}  // namespace
+
+FacePair choose_faces(const HexPoints& a, const HexPoints& b) {
+  // B = O + εA maps to b = (0,0,0) + ε a in local coordinates (paper §3); the largest |b_i| names
+  // the face the centre line crosses.
+  FacePair p;
+  const Vec3 oa = hex_centre(a), ob = hex_centre(b);
+  if ((ob - oa).norm() >= 1e-3 * std::max(cell_size(a), cell_size(b))) {
+    const auto fa = signal_face(a, ob), fb = signal_face(b, oa);
+    if (fa && fb) {
+      p.face_a = *fa, p.face_b = *fb;
+      return p;
+    }
+  }
+  p.choice = FaceChoice::closest_centres;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double d = (face_centre(a, i) - face_centre(b, j)).squaredNorm();
+      if (d < best) best = d, p.face_a = i, p.face_b = j;
+    }
+  return p;
+}
+
+const std::array<std::array<int, 4>, 24>& face_pairings() {
+  static const std::array<std::array<int, 4>, 24> pairings = [] {
+    std::array<std::array<int, 4>, 24> all;
+    std::array<int, 4> p = {0, 1, 2, 3};
+    for (auto& q : all) {
+      q = p;
+      std::next_permutation(p.begin(), p.end());
+    }
+    return all;
+  }();
+  return pairings;
+}
+
+namespace {
+// The merge as a small mesh: points, cells, and which points are free. Evaluates Σ U and its
+// gradient restricted to the free points, without allocating.
+struct NodeSystem {
+  std::vector<Vec3>& points;
+  const std::vector<Hex>& cells;
+  const std::vector<int>& free_nodes;
+  std::vector<int> slot;                 // point → index in free_nodes, or −1
+  std::vector<std::size_t> active;       // cells touching a free node
+  std::vector<CellEnergy> energies;      // parallel to active
+
+  NodeSystem(std::vector<Vec3>& p, const std::vector<Hex>& c, const std::vector<ReferenceCell>& r,
+             const std::vector<int>& f, double c1)
+      : points(p), cells(c), free_nodes(f), slot(p.size(), -1) {
+    for (std::size_t i = 0; i < f.size(); ++i) slot[f[i]] = static_cast<int>(i);
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      int moving[8], n = 0;
+      for (int i = 0; i < 8; ++i)
+        if (slot[c[k][i]] >= 0) moving[n++] = i;
+      if (n == 0) continue;
+      active.push_back(k);
+      energies.emplace_back(r[k], gather(k), moving, n, c1);
+    }
+  }
+
+  void set(const Eigen::VectorXd& v) {
+    for (std::size_t i = 0; i < free_nodes.size(); ++i) points[free_nodes[i]] = v.segment<3>(3 * i);
+  }
+  Eigen::VectorXd get() const {
+    Eigen::VectorXd v(3 * free_nodes.size());
+    for (std::size_t i = 0; i < free_nodes.size(); ++i) v.segment<3>(3 * i) = points[free_nodes[i]];
+    return v;
+  }
+  HexPoints gather(std::size_t k) const {
+    HexPoints x;
+    for (int i = 0; i < 8; ++i) x.col(i) = points[cells[k][i]];
+    return x;
+  }
+  double energy() const {
+    double total = 0;
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      const double u = energies[j].energy(gather(active[j]));
+      if (u == kMaxEnergy) return kMaxEnergy;
+      total += u;
+    }
+    return total;
+  }
+  double energy_and_gradient(Eigen::VectorXd& grad) const {
+    grad.setZero();
+    double total = 0;
+    HexPoints g;
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      const Hex& cell = cells[active[j]];
+      const double u = energies[j].energy_and_gradient(gather(active[j]), g);
+      if (u == kMaxEnergy) return kMaxEnergy;
+      total += u;
+      for (int i = 0; i < 8; ++i)  // eq. 41: a node's gradient sums over the cells touching it
+        if (const int s = slot[cell[i]]; s >= 0) grad.segment<3>(3 * s) += g.col(i);
+    }
+    return total;
+  }
+  // Central differences of energy(), for the benchmark's comparison and the tests.
+  double energy_and_fd_gradient(Eigen::VectorXd& grad, double h) {
+    const double e = energy();
+    if (e == kMaxEnergy) return e;
+    for (std::size_t i = 0; i < free_nodes.size(); ++i)
+      for (int a = 0; a < 3; ++a) {
+        double& c = points[free_nodes[i]](a);
+        const double c0 = c;
+        c = c0 + h;
+        const double up = energy();
+        c = c0 - h;
+        const double down = energy();
+        c = c0;
+        grad(3 * i + a) = (up == kMaxEnergy || down == kMaxEnergy) ? 0.0 : (up - down) / (2 * h);
+      }
+    return e;
+  }
+};
+}  // namespace
+
+CgResult optimise_nodes(std::vector<Vec3>& points, const std::vector<Hex>& cells,
+                        const std::vector<ReferenceCell>& references,
+                        const std::vector<int>& free_nodes, const MergeOptions& options) {
+  NodeSystem system(points, cells, references, free_nodes, options.c1);
+  double size = 0;
+  for (const ReferenceCell& r : references) size = std::max(size, cell_size(r.X));
+  const double fd_step = 1e-6 * size;
+  const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& grad) {
+    system.set(v);
+    return options.finite_difference_gradient ? system.energy_and_fd_gradient(grad, fd_step)
+                                              : system.energy_and_gradient(grad);
+  };
+  CgOptions cg = options.cg;
+  cg.initial_step *= 0.01 * size;  // first trial moves the nodes by ~1% of the cell size
+  Eigen::VectorXd v = system.get();
+  CgResult result = minimise_fletcher_reeves(objective, v, cg);
+  system.set(v);  // the last accepted (feasible) point
+  return result;
+}
+
+namespace {
+// U of both cells for each of the 24 pairings of the given faces, merged nodes at the pair means
+// (paper eq. 20), kMaxEnergy where a cell is invalid; returns the least-energy pairing or −1.
+int pairing_energies(const ReferenceCell& a, const ReferenceCell& b, const FacePair& faces,
+                     double c1, std::array<double, 24>& energies) {
+  const auto& fa = kHexFaces[faces.face_a];
+  const auto& fb = kHexFaces[faces.face_b];
+  const CellEnergy energy_a(a, a.X, fa.data(), 4, c1);  // only the face nodes move
+  const CellEnergy energy_b(b, b.X, fb.data(), 4, c1);
+  int best = -1;
+  for (int p = 0; p < 24; ++p) {
+    const auto& q = face_pairings()[p];
+    HexPoints xa = a.X, xb = b.X;
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 mid = 0.5 * (a.X.col(fa[i]) + b.X.col(fb[q[i]]));
+      xa.col(fa[i]) = mid;
+      xb.col(fb[q[i]]) = mid;
+    }
+    const double ua = energy_a.energy(xa);
+    const double u = ua == kMaxEnergy ? kMaxEnergy : ua + energy_b.energy(xb);
+    energies[p] = u < kMaxEnergy ? u : kMaxEnergy;
+    if (energies[p] < kMaxEnergy && (best < 0 || energies[p] < energies[best])) best = p;
+  }
+  return best;
+}
+}  // namespace
+
+PairMerge merge_hex_pair(const HexPoints& a, const HexPoints& b, const MergeOptions& options) {
+  PairMerge m;
+  m.merged_a = a, m.merged_b = b;
+  const auto ref_a = make_reference_cell(a), ref_b = make_reference_cell(b);
+  if (!ref_a || !ref_b) return m;
+
+  // Step 1: faces. Step 2: the least-energy pairing (see pairing_energies).
+  m.faces = choose_faces(a, b);
+  m.pairing = pairing_energies(*ref_a, *ref_b, m.faces, options.c1, m.pairing_energies);
+  if (m.pairing < 0) {
+    std::array<double, 24> energies;
+    double best = kMaxEnergy;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) {
+        const FacePair faces{i, j, FaceChoice::all_face_pairs};
+        const int p = pairing_energies(*ref_a, *ref_b, faces, options.c1, energies);
+        if (p >= 0 && energies[p] < best)
+          best = energies[p], m.faces = faces, m.pairing = p, m.pairing_energies = energies;
+      }
+  }
+  if (m.pairing < 0) {
+    m.status = MergeStatus::no_valid_pairing;
+    return m;
+  }
+  const auto& fa = kHexFaces[m.faces.face_a];
+  const auto& fb = kHexFaces[m.faces.face_b];
+
+  // Step 3: CG on the 4 merged nodes. Points 0–7 are cell a; cell b's other 4 nodes follow.
+  const auto& q = face_pairings()[m.pairing];
+  std::vector<Vec3> points(12);
+  for (int i = 0; i < 8; ++i) points[i] = a.col(i);
+  Hex cell_b{};
+  std::array<bool, 8> b_merged{};
+  for (int i = 0; i < 4; ++i) {
+    cell_b[fb[q[i]]] = fa[i];
+    b_merged[fb[q[i]]] = true;
+    points[fa[i]] = 0.5 * (a.col(fa[i]) + b.col(fb[q[i]]));
+  }
+  int next = 8;
+  for (int i = 0; i < 8; ++i)
+    if (!b_merged[i]) points[next] = b.col(i), cell_b[i] = next++;
+  const std::vector<Hex> cells = {Hex{0, 1, 2, 3, 4, 5, 6, 7}, cell_b};
+  const std::vector<ReferenceCell> references = {*ref_a, *ref_b};
+  const std::vector<int> free_nodes(fa.begin(), fa.end());
+  m.cg = optimise_nodes(points, cells, references, free_nodes, options);
+
+  for (int i = 0; i < 8; ++i) {
+    m.merged_a.col(i) = points[i];
+    m.merged_b.col(i) = points[cell_b[i]];
+  }
+  for (int i = 0; i < 4; ++i) m.merged_nodes[i] = points[fa[i]];
+  m.status = MergeStatus::merged;
+  return m;
+}
+
+}  // namespace plaster::merge

@@ -1,0 +1,4 @@
+# Benchmarks: separate executables that print JSON; never run as tests.
+add_executable(merge_bench merge_bench.cpp)
+target_link_libraries(merge_bench PRIVATE plaster_merge plaster_test_support CLI11::CLI11
+  nlohmann_json::nlohmann_json fmt::fmt)
