@@ -3,8 +3,6 @@
 
 #include "mesher/core/hex_element.h"
 
-#include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <cstring>
 
@@ -42,13 +40,13 @@ namespace {
 // exponent trick y₀ = bits⁻¹(K − bits(J)/3) (≤ 3.5% off; 32-bit lanes vectorise) refined by four
 // Newton steps y ← y (4 − J y³)/3, each squaring the relative error, to below 1e-16.
 GaussLanes inverse_cube_root(const GaussLanes& J) {
-  alignas(64) float j[8];
+  const Eigen::Array<float, 8, 1> j = J.max(1e-30).min(1e30).cast<float>();
   alignas(64) std::int32_t bits[8];
-  for (int g = 0; g < 8; ++g) j[g] = static_cast<float>(std::clamp(J(g), 1e-30, 1e30));
-  std::memcpy(bits, j, sizeof bits);
+  std::memcpy(bits, j.data(), sizeof bits);
   for (int g = 0; g < 8; ++g) bits[g] = 0x54a237fa - bits[g] / 3;
-  std::memcpy(j, bits, sizeof j);
-  GaussLanes y = Eigen::Map<const Eigen::Array<float, 8, 1>>(j).cast<double>();
+  Eigen::Array<float, 8, 1> guess;
+  std::memcpy(guess.data(), bits, sizeof bits);
+  GaussLanes y = guess.cast<double>();
   for (int k = 0; k < 4; ++k) y = y * (4.0 - J * y * y * y) * (1.0 / 3.0);
   return y;
 }
