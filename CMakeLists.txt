@@ -23,6 +23,7 @@ find_package(OpenMesh REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
+find_package(CGAL REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 if(PLASTER_NATIVE)

@@ -1,20 +1,31 @@
-// Surface reading and writing through OpenMesh IO (see surface_io.h).
+// Surface reading with topology checks on the polygon soup, and writing (see surface_io.h).
 #include "io/surface_io.h"
 
 #include "io/atomic_file.h"
 #include "mesher/core/error.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
+#include <map>
+#include <numeric>
 #include <set>
 
 namespace plaster::io {
 
 namespace {
+using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
+using Polygon = std::vector<std::size_t>;
+
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -29,35 +40,181 @@ void check_surface_extension(const std::filesystem::path& path) {
                                  path.string(), path.extension().string()));
 }
 
+bool read_soup(const std::filesystem::path& path, std::vector<Point>& points,
+               std::vector<Polygon>& polygons) {
+  const std::string ext = lower_extension(path), name = path.string();
+  const auto quiet = CGAL::parameters::verbose(false);
+  try {
+    if (ext == ".stl") return CGAL::IO::read_STL(name, points, polygons, quiet);
+    if (ext == ".off") return CGAL::IO::read_OFF(name, points, polygons, quiet);
+    if (ext == ".obj") return CGAL::IO::read_OBJ(name, points, polygons, quiet);
+    return CGAL::IO::read_PLY(name, points, polygons, quiet);
+  } catch (const std::exception&) {
+    return false;  // some readers throw on malformed input (e.g. bad_alloc on absurd counts)
+  }
+}
+
+std::string at(const Point& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
+
+// Union–find root with path halving.
+std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// Checks that the soup is a closed, consistently oriented 2-manifold, throwing InputError with
+// counts and a location when not.
+void check_topology(const std::string& file, const std::vector<Point>& points,
+                    const std::vector<Polygon>& polygons) {
+  // Undirected edge → the directed uses of it (+1: a→b with a < b, −1: the reverse).
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> edges;
+  for (const Polygon& f : polygons)
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      const std::size_t a = f[k], b = f[(k + 1) % f.size()];
+      edges[{std::min(a, b), std::max(a, b)}].push_back(a < b ? 1 : -1);
+    }
+  std::size_t non_manifold = 0, boundary = 0, misoriented = 0;
+  const std::pair<std::size_t, std::size_t>* first_non_manifold = nullptr;
+  const std::pair<std::size_t, std::size_t>* first_misoriented = nullptr;
+  std::vector<std::size_t> parent(points.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::set<std::size_t> boundary_vertices;
+  for (const auto& [edge, uses] : edges) {
+    if (uses.size() > 2) {
+      if (!non_manifold++) first_non_manifold = &edge;
+    } else if (uses.size() == 1) {
+      ++boundary;
+      parent[root(parent, edge.first)] = root(parent, edge.second);
+      boundary_vertices.insert(edge.first);
+      boundary_vertices.insert(edge.second);
+    } else if (uses[0] == uses[1]) {
+      if (!misoriented++) first_misoriented = &edge;
+    }
+  }
+  if (non_manifold)
+    throw InputError(fmt::format("{}: non-manifold: {} edges shared by more than two faces "
+                                 "(first between {} and {})",
+                                 file, non_manifold, at(points[first_non_manifold->first]),
+                                 at(points[first_non_manifold->second])));
+  if (boundary) {
+    std::set<std::size_t> loops;
+    for (std::size_t v : boundary_vertices) loops.insert(root(parent, v));
+    throw InputError(fmt::format("{}: not closed: {} boundary edges in {} holes (first near {})",
+                                 file, boundary, loops.size(), at(points[*boundary_vertices.begin()])));
+  }
+  if (misoriented)
+    throw InputError(fmt::format("{}: inconsistent orientation: {} edges are traversed the same "
+                                 "way by both their faces (first between {} and {})",
+                                 file, misoriented, at(points[first_misoriented->first]),
+                                 at(points[first_misoriented->second])));
+  // Non-manifold vertices: the faces around each vertex must form one fan, i.e. be connected
+  // through the edges they share at that vertex.
+  std::vector<std::vector<std::size_t>> faces_of(points.size());
+  for (std::size_t f = 0; f < polygons.size(); ++f)
+    for (std::size_t v : polygons[f]) faces_of[v].push_back(f);
+  std::size_t pinched = 0, first_pinched = 0;
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    const auto& around = faces_of[v];
+    if (around.empty()) continue;
+    // Each face at v contributes its two edges at v; a fan links faces sharing such an edge.
+    std::map<std::size_t, std::vector<std::size_t>> by_neighbour;  // other end → faces
+    for (std::size_t i = 0; i < around.size(); ++i) {
+      const Polygon& f = polygons[around[i]];
+      const std::size_t k = std::find(f.begin(), f.end(), v) - f.begin();
+      by_neighbour[f[(k + 1) % f.size()]].push_back(i);
+      by_neighbour[f[(k + f.size() - 1) % f.size()]].push_back(i);
+    }
+    std::vector<std::size_t> fan(around.size());
+    std::iota(fan.begin(), fan.end(), 0);
+    for (const auto& [other, faces] : by_neighbour)
+      for (std::size_t j = 1; j < faces.size(); ++j) fan[root(fan, faces[j])] = root(fan, faces[0]);
+    std::set<std::size_t> fans;
+    for (std::size_t i = 0; i < around.size(); ++i) fans.insert(root(fan, i));
+    if (fans.size() > 1 && !pinched++) first_pinched = v;
+  }
+  if (pinched)
+    throw InputError(fmt::format("{}: non-manifold: {} vertices where separate sheets touch "
+                                 "(first at {})",
+                                 file, pinched, at(points[first_pinched])));
+}
 }  // namespace
 
-SurfaceMesh read_surface(const std::filesystem::path& path) {
+SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* report) {
   namespace fs = std::filesystem;
+  const std::string file = path.string();
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw InputError(fmt::format("{}: no such file", path.string()));
-  if (fs::file_size(path, ec) == 0) throw InputError(fmt::format("{}: empty file", path.string()));
+  if (!fs::is_regular_file(path, ec)) throw InputError(fmt::format("{}: no such file", file));
+  if (fs::file_size(path, ec) == 0) throw InputError(fmt::format("{}: empty file", file));
   check_surface_extension(path);
 
-  SurfaceMesh mesh;
-  OpenMesh::IO::Options options;
-  // OpenMesh logs parse problems itself; our own message below names the file and the defect.
-  omerr().disable();
-  omlog().disable();
-  const bool ok = OpenMesh::IO::read_mesh(mesh, path.string(), options);
-  omerr().enable();
-  omlog().enable();
-  if (!ok)
-    throw InputError(fmt::format("{}: cannot parse as {} surface", path.string(),
+  std::vector<Point> points;
+  std::vector<Polygon> polygons;
+  if (!read_soup(path, points, polygons))
+    throw InputError(fmt::format("{}: cannot parse as {} surface", file,
                                  lower_extension(path).substr(1)));
-  if (mesh.n_faces() == 0) throw InputError(fmt::format(
-        "{}: no faces could be read (none in the file, malformed records, or all degenerate)",
-        path.string()));
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw InputError(fmt::format("{}: vertex {} has a non-finite coordinate", path.string(),
-                                   v.idx()));
+  if (polygons.empty())
+    throw InputError(fmt::format("{}: no faces could be read (none in the file, or malformed {} data)",
+                                 file, lower_extension(path).substr(1)));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) ||
+        !std::isfinite(points[i].z()))
+      throw InputError(fmt::format("{}: vertex {} has a non-finite coordinate", file, i));
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    if (polygons[f].size() < 3)
+      throw InputError(fmt::format("{}: face {} has {} vertices", file, f, polygons[f].size()));
+    for (std::size_t v : polygons[f])
+      if (v >= points.size())
+        throw InputError(fmt::format("{}: face {} refers to missing vertex {}", file, f, v));
+  }
+
+  // Merge exactly coincident vertices (raw STL repeats every vertex; other exports do too).
+  SurfaceReadReport local;
+  SurfaceReadReport& r = report ? *report : local;
+  std::map<std::array<double, 3>, std::size_t> unique;
+  std::vector<std::size_t> new_id(points.size());
+  std::vector<Point> merged;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto [it, inserted] =
+        unique.try_emplace({points[i].x(), points[i].y(), points[i].z()}, merged.size());
+    if (inserted) merged.push_back(points[i]);
+    new_id[i] = it->second;
+  }
+  r.merged_vertices = points.size() - merged.size();
+  // Unreferenced points are dropped too, so every vertex of the surface belongs to a face.
+  std::vector<Polygon> kept;
+  for (Polygon f : polygons) {
+    for (std::size_t& v : f) v = new_id[v];
+    std::set<std::size_t> distinct(f.begin(), f.end());
+    if (distinct.size() < f.size()) {
+      ++r.dropped_degenerate;
+      continue;
+    }
+    kept.push_back(std::move(f));
+  }
+  if (r.dropped_degenerate > std::max<std::size_t>(1, polygons.size() / 100))
+    throw InputError(fmt::format("{}: {} of {} faces are degenerate (repeat a vertex)", file,
+                                 r.dropped_degenerate, polygons.size()));
+  if (kept.empty()) throw InputError(fmt::format("{}: no faces", file));
+  if (r.merged_vertices && lower_extension(path) != ".stl")
+    r.warnings.push_back(fmt::format("{}: merged {} duplicate vertices", file, r.merged_vertices));
+  if (r.dropped_degenerate)
+    r.warnings.push_back(fmt::format("{}: dropped {} degenerate faces", file, r.dropped_degenerate));
+
+  check_topology(file, merged, kept);
+
+  SurfaceMesh mesh;
+  std::vector<SurfaceMesh::VertexHandle> handles(merged.size());
+  std::vector<bool> used(merged.size(), false);
+  for (const Polygon& f : kept)
+    for (std::size_t v : f) used[v] = true;
+  for (std::size_t i = 0; i < merged.size(); ++i)
+    if (used[i]) handles[i] = mesh.add_vertex({merged[i].x(), merged[i].y(), merged[i].z()});
+  std::vector<SurfaceMesh::VertexHandle> face;
+  for (const Polygon& f : kept) {
+    face.clear();
+    for (std::size_t v : f) face.push_back(handles[v]);
+    if (!mesh.add_face(face).is_valid())
+      throw std::runtime_error(fmt::format("{}: OpenMesh refused a face the checks accepted", file));
   }
   return mesh;
 }
@@ -67,8 +224,10 @@ void write_surface(const std::filesystem::path& path, const SurfaceMesh& mesh) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     OpenMesh::IO::Options options = OpenMesh::IO::Options::Default;
     if (lower_extension(path) == ".stl") options += OpenMesh::IO::Options::Binary;
-    if (!OpenMesh::IO::write_mesh(mesh, tmp.string(), options, 17))
-      throw std::runtime_error(fmt::format("cannot write surface {}", path.string()));
+    omerr().disable();
+    const bool ok = OpenMesh::IO::write_mesh(mesh, tmp.string(), options, 17);
+    omerr().enable();
+    if (!ok) throw std::runtime_error(fmt::format("cannot write surface {}", path.string()));
   });
 }
 

@@ -1,17 +1,32 @@
-// Reading closed input surfaces (STL ascii/binary, OFF, OBJ, PLY) through OpenMesh.
+// Reading closed input surfaces (STL ascii/binary, OFF, OBJ, PLY) with their topology checked.
 #pragma once
 
 #include "mesher/core/surface_mesh.h"
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace plaster::io {
 
-/// Reads a triangle or polygon surface. Format by extension (.stl .off .obj .ply, any case).
-/// Identical vertices are merged by OpenMesh's readers where the format repeats them (STL).
+/// What reading repaired, for the user to see.
+struct SurfaceReadReport {
+  std::size_t merged_vertices = 0;    ///< exact duplicate vertices merged into one
+  std::size_t dropped_degenerate = 0; ///< faces that repeated a vertex (after merging), dropped
+  std::vector<std::string> warnings;  ///< one line per repair, naming the file
+};
+
+/// Reads a triangle or polygon surface as a polygon soup (CGAL's readers; format by extension,
+/// any case), merges exactly coincident vertices, drops faces that repeat a vertex when they are
+/// few (≤ 1% of the faces), then checks the topology on the soup — where nothing has been
+/// silently dropped yet — and builds the OpenMesh surface.
 /// Throws InputError naming the file and the defect: missing, empty, unknown extension,
-/// unparsable, no faces, non-finite coordinates.
-SurfaceMesh read_surface(const std::filesystem::path& path);
+/// unparsable, no faces, non-finite coordinates, bad vertex ids, too many degenerate faces,
+/// non-manifold edges ("N edges shared by more than two faces"), non-manifold vertices, boundary
+/// edges ("not closed: N boundary edges in M holes"), inconsistently oriented faces.
+/// Several components are accepted; orientation as a whole and self-intersections are the
+/// surface preparation's business (front/).
+SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* report = nullptr);
 
 /// Writes a surface; format by extension (.off .stl .obj .ply), atomically.
 void write_surface(const std::filesystem::path& path, const SurfaceMesh& mesh);

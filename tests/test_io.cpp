@@ -206,7 +206,7 @@ TEST(SurfaceIo, ReadErrorsNameTheDefect) {
   write_text(scratch("garbage.off"), "OFF\nthis is not a count\n");
   EXPECT_NE(message(scratch("garbage.off")).find("garbage.off"), std::string::npos);
   write_text(scratch("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
-  EXPECT_NE(message(scratch("nofaces.off")).find("no faces could be read"), std::string::npos);
+  EXPECT_NE(message(scratch("nofaces.off")).find("no faces"), std::string::npos);
   // Binary PLY keeps raw floats, so a NaN coordinate reaches the reader's own check.
   {
     std::ofstream ply(scratch("nan.ply"), std::ios::binary);
@@ -221,4 +221,53 @@ TEST(SurfaceIo, ReadErrorsNameTheDefect) {
     ply.write(reinterpret_cast<const char*>(ids), sizeof ids);
   }
   EXPECT_NE(message(scratch("nan.ply")).find("non-finite"), std::string::npos);
+}
+
+// The hand-made defect corpus in tests/data/bad (see make_bad.py there).
+struct BadSurface {
+  std::string file, defect;
+};
+
+class BadSurfaces : public ::testing::TestWithParam<BadSurface> {};
+
+TEST_P(BadSurfaces, AreRefusedWithAMessageNamingFileAndDefect) {
+  const std::string path = test::source("tests/data/bad/" + GetParam().file);
+  try {
+    io::read_surface(path);
+    FAIL() << GetParam().file << " was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(GetParam().file), std::string::npos) << m;
+    EXPECT_NE(m.find(GetParam().defect), std::string::npos) << m;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, BadSurfaces,
+    ::testing::Values(BadSurface{"open.off", "not closed: 3 boundary edges in 1 holes"},
+                      BadSurface{"misoriented.off", "inconsistent orientation"},
+                      BadSurface{"nonmanifold_edge.off", "1 edges shared by more than two faces"},
+                      BadSurface{"nonmanifold_vertex.off", "1 vertices where separate sheets touch"},
+                      BadSurface{"garbage.stl", "no faces could be read"},
+                      BadSurface{"wrong_counts.off", "cannot parse"},
+                      BadSurface{"huge_count.off", "cannot parse"}),
+    [](const auto& info) {
+      std::string name = std::filesystem::path(info.param.file).stem().string();
+      return name;
+    });
+
+TEST(SurfaceIo, RepairableDefectsAreRepairedAndReported) {
+  io::SurfaceReadReport report;
+  const SurfaceMesh dup = io::read_surface(test::source("tests/data/bad/duplicate_vertices.off"), &report);
+  EXPECT_EQ(dup.n_vertices(), 4u);
+  EXPECT_EQ(report.merged_vertices, 8u);
+  EXPECT_TRUE(is_closed(dup));
+  report = {};
+  const SurfaceMesh degenerate = io::read_surface(test::source("tests/data/bad/degenerate_face.off"), &report);
+  EXPECT_EQ(degenerate.n_faces(), 4u);
+  EXPECT_EQ(report.dropped_degenerate, 1u);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("dropped 1 degenerate"), std::string::npos);
+  // Inside-out is not a reading defect: the surface preparation flips it.
+  EXPECT_EQ(io::read_surface(test::source("tests/data/bad/inside_out.off")).n_faces(), 4u);
 }

@@ -1,0 +1,39 @@
+#!/usr/bin/env python3
+"""Writes the small hand-made defective surfaces in this folder (one defect each)."""
+
+
+def off(name, points, faces):
+    with open(name, "w") as f:
+        f.write(f"OFF\n{len(points)} {len(faces)} 0\n")
+        f.writelines(" ".join(map(str, p)) + "\n" for p in points)
+        f.writelines(f"{len(q)} " + " ".join(map(str, q)) + "\n" for q in faces)
+
+
+tet_points = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+tet = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]  # outward
+
+
+def shifted(faces, k):
+    return [tuple(v + k for v in f) for f in faces]
+
+
+off("tet.off", tet_points, tet)
+off("open.off", tet_points, tet[:3])
+off("misoriented.off", tet_points, tet[:3] + [(1, 3, 2)])
+off("inside_out.off", tet_points, [f[::-1] for f in tet])
+off("degenerate_face.off", tet_points, tet + [(0, 0, 1)])
+# Every face with its own copies of the vertices, as raw exports do.
+off("duplicate_vertices.off", [tet_points[v] for f in tet for v in f],
+    [(3 * i, 3 * i + 1, 3 * i + 2) for i in range(4)])
+# A second tetrahedron (0, 1, 4, 5) below the first shares the edge 0–1.
+edge_points = tet_points + [(0, -1, 0), (0, 0, -1)]
+off("nonmanifold_edge.off", edge_points, tet + [(0, 4, 1), (0, 1, 5), (0, 5, 4), (1, 4, 5)])
+# A mirrored tetrahedron touching the first only at vertex 0.
+vertex_points = tet_points + [(-1, 0, 0), (0, -1, 0), (0, 0, -1)]
+off("nonmanifold_vertex.off", vertex_points, tet + [(0, 4, 5), (0, 6, 4), (0, 5, 6), (4, 6, 5)])
+with open("garbage.stl", "w") as f:
+    f.write("solid x\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 zero\n")
+with open("wrong_counts.off", "w") as f:
+    f.write("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n3 0 2 1\n")
+with open("huge_count.off", "w") as f:
+    f.write("OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
