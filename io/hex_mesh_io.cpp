@@ -178,14 +178,12 @@ Ptr<vtkUnstructuredGrid> to_vtk_grid(const HexMesh& mesh, const std::vector<Name
 }
 }  // namespace
 
-void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
-                    const std::vector<NamedArray>& cell_arrays,
-                    const std::vector<NamedArray>& point_arrays) {
+namespace {
+void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid) {
   const std::string ext = extension_of(path);
   if (ext != ".vtu" && ext != ".vtk")
     throw InputError(fmt::format("{}: unsupported output format '{}' (use .vtu or .vtk)",
                                  path.string(), path.extension().string()));
-  const Ptr<vtkUnstructuredGrid> grid = to_vtk_grid(mesh, cell_arrays, point_arrays);
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     int ok;
     std::string messages;
@@ -211,6 +209,32 @@ void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
       throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(),
                                            first_vtk_message(messages)));
   });
+}
+}  // namespace
+
+void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
+                    const std::vector<NamedArray>& cell_arrays,
+                    const std::vector<NamedArray>& point_arrays) {
+  write_grid(path, to_vtk_grid(mesh, cell_arrays, point_arrays));
+}
+
+void write_polygons_vtu(const std::filesystem::path& path, const std::vector<Vec3>& points,
+                        const std::vector<std::vector<int>>& polygons,
+                        const std::vector<NamedArray>& cell_arrays) {
+  auto vtk_points = Ptr<vtkPoints>::New();
+  vtk_points->SetDataTypeToDouble();
+  for (const Vec3& p : points) vtk_points->InsertNextPoint(p.data());
+  auto grid = Ptr<vtkUnstructuredGrid>::New();
+  grid->SetPoints(vtk_points);
+  std::vector<vtkIdType> ids;
+  for (const auto& polygon : polygons) {
+    ids.assign(polygon.begin(), polygon.end());
+    const int type = polygon.size() == 3 ? VTK_TRIANGLE : polygon.size() == 4 ? VTK_QUAD : VTK_POLYGON;
+    grid->InsertNextCell(type, static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+  for (const NamedArray& a : cell_arrays)
+    grid->GetCellData()->AddArray(to_vtk_array(a, polygons.size(), "cell"));
+  write_grid(path, grid);
 }
 
 }  // namespace plaster::io

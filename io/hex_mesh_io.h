@@ -1,4 +1,5 @@
-// Reading and writing hexahedral meshes as VTK files (.vtu XML, .vtk legacy) through VTK.
+// Reading and writing hexahedral meshes as VTK files (.vtu XML, .vtk legacy) through VTK, and
+// writing polygon surfaces as .vtu for viewing.
 #pragma once
 
 #include "mesher/core/hex_mesh.h"
@@ -33,5 +34,10 @@ struct NamedArray {
 void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
                     const std::vector<NamedArray>& cell_arrays = {},
                     const std::vector<NamedArray>& point_arrays = {});
+
+/// Writes triangles and quads (each polygon a list of point ids) as a .vtu, atomically.
+void write_polygons_vtu(const std::filesystem::path& path, const std::vector<Vec3>& points,
+                        const std::vector<std::vector<int>>& polygons,
+                        const std::vector<NamedArray>& cell_arrays = {});
 
 }  // namespace plaster::io

@@ -224,9 +224,11 @@ void write_surface(const std::filesystem::path& path, const SurfaceMesh& mesh) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     OpenMesh::IO::Options options = OpenMesh::IO::Options::Default;
     if (lower_extension(path) == ".stl") options += OpenMesh::IO::Options::Binary;
-    omerr().disable();
+    omerr().disable();  // OpenMesh logs to stdout/stderr itself; our error says what failed
+    omlog().disable();
     const bool ok = OpenMesh::IO::write_mesh(mesh, tmp.string(), options, 17);
     omerr().enable();
+    omlog().enable();
     if (!ok) throw std::runtime_error(fmt::format("cannot write surface {}", path.string()));
   });
 }

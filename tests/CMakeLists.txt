@@ -7,8 +7,9 @@ add_executable(plaster_tests
   test_quality.cpp
   test_io.cpp
   test_cli.cpp
-  test_merge.cpp)
-target_link_libraries(plaster_tests PRIVATE plaster_test_support plaster_merge plaster_io plaster_core GTest::gtest
+  test_merge.cpp
+  test_surface.cpp)
+target_link_libraries(plaster_tests PRIVATE plaster_test_support plaster_front plaster_merge plaster_io plaster_core GTest::gtest
   GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
 add_dependencies(plaster_tests plaster)
 gtest_discover_tests(plaster_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -21,3 +21,5 @@ python3 "$here/surface_convert.py" "$tmp/sphere.vtk" "$data/sphere.obj"
 python3 "$here/surface_convert.py" "$tmp/sphere.vtk" "$data/sphere.ply"
 gmsh -2 "$here/cube.geo" -format stl -bin -o "$data/cube_binary.stl" -v 1
 gmsh -3 "$here/sphere_hex.geo" -format vtk -o "$models/sphere_hex.vtk" -v 1
+python3 "$here/cad_cylinder.py" "$models/cad_cylinder.stl"
+gmsh -2 "$here/bracket_cad.geo" -format stl -o "$models/bracket_cad.stl" -v 1

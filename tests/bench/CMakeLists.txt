@@ -2,3 +2,7 @@
 add_executable(merge_bench merge_bench.cpp)
 target_link_libraries(merge_bench PRIVATE plaster_merge plaster_test_support CLI11::CLI11
   nlohmann_json::nlohmann_json fmt::fmt)
+
+add_executable(surface_bench surface_bench.cpp)
+target_link_libraries(surface_bench PRIVATE plaster_front plaster_io plaster_test_support
+  CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

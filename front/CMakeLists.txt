@@ -1,0 +1,4 @@
+add_library(plaster_front
+  prepare_surface.cpp
+  quad_front.cpp)
+target_link_libraries(plaster_front PUBLIC plaster_core PRIVATE CGAL::CGAL fmt::fmt)

@@ -1,0 +1,197 @@
+// Surface preparation with CGAL Polygon Mesh Processing (see prepare_surface.h). All CGAL use of
+// the front stage lives in this file, because these headers take long to compile.
+#include "front/prepare_surface.h"
+
+#include "mesher/core/error.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+
+namespace plaster::front {
+
+namespace {
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using CgalMesh = CGAL::Surface_mesh<Point>;
+using CVertex = CgalMesh::Vertex_index;
+using CEdge = CgalMesh::Edge_index;
+using CFace = CgalMesh::Face_index;
+
+// OpenMesh → CGAL, vertex i ↔ vertex i; polygons are triangulated.
+CgalMesh to_cgal(const SurfaceMesh& m) {
+  CgalMesh out;
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    out.add_vertex(Point(p[0], p[1], p[2]));
+  }
+  std::vector<CVertex> face;
+  for (auto f : m.faces()) {
+    face.clear();
+    for (auto v : m.fv_range(f)) face.push_back(CVertex(static_cast<CgalMesh::size_type>(v.idx())));
+    if (out.add_face(face) == CgalMesh::null_face())
+      throw std::runtime_error("surface conversion: CGAL refused a face");
+  }
+  if (!CGAL::is_triangle_mesh(out)) PMP::triangulate_faces(out);
+  return out;
+}
+
+// Marks on `target` (whose vertex i is m's vertex i) the edges flagged in `feature`.
+std::vector<char> edge_flags(const CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature,
+                             const SurfaceMesh& target) {
+  std::vector<char> flags(target.n_edges(), 0);
+  for (CEdge e : m.edges()) {
+    if (!feature[e]) continue;
+    const auto h = target.find_halfedge(SurfaceMesh::VertexHandle(m.vertex(e, 0).idx()),
+                                        SurfaceMesh::VertexHandle(m.vertex(e, 1).idx()));
+    if (h.is_valid()) flags[target.edge_handle(h).idx()] = 1;
+  }
+  return flags;
+}
+
+// CGAL → OpenMesh (garbage collected first, so vertex i ↔ vertex i).
+SurfaceMesh to_openmesh(CgalMesh& m) {
+  m.collect_garbage();
+  SurfaceMesh out;
+  for (CVertex v : m.vertices()) {
+    const Point& p = m.point(v);
+    out.add_vertex({p.x(), p.y(), p.z()});
+  }
+  std::vector<SurfaceMesh::VertexHandle> face;
+  for (CFace f : m.faces()) {
+    face.clear();
+    for (CVertex v : CGAL::vertices_around_face(m.halfedge(f), m))
+      face.push_back(SurfaceMesh::VertexHandle(v.idx()));
+    if (!out.add_face(face).is_valid())
+      throw std::runtime_error("surface conversion: OpenMesh refused a face");
+  }
+  return out;
+}
+
+std::string at(const Point& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
+
+double median_edge_length(const CgalMesh& m) {
+  std::vector<double> lengths;
+  lengths.reserve(m.number_of_edges());
+  for (CEdge e : m.edges()) lengths.push_back(std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1)))));
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
+void refuse_self_intersections(const CgalMesh& m, const std::string& name) {
+  if (!PMP::does_self_intersect(m)) return;
+  std::vector<std::pair<CFace, CFace>> pairs;
+  PMP::self_intersections(m, std::back_inserter(pairs));
+  const CFace f = pairs.front().first;
+  const Point p = CGAL::centroid(m.point(m.target(m.halfedge(f))),
+                                 m.point(m.target(m.next(m.halfedge(f)))),
+                                 m.point(m.source(m.halfedge(f))));
+  throw InputError(fmt::format("{}: self-intersecting: {} pairs of faces intersect (first near {})",
+                               name, pairs.size(), at(p)));
+}
+
+// Per face, the smallest vertex id in its cyclic order and the one after it: enough to tell
+// whether the face's orientation was reversed.
+std::vector<std::pair<std::size_t, std::size_t>> face_orders(const CgalMesh& m) {
+  std::vector<std::pair<std::size_t, std::size_t>> orders;
+  for (CFace f : m.faces()) {
+    std::vector<std::size_t> ids;
+    for (CVertex v : CGAL::vertices_around_face(m.halfedge(f), m)) ids.push_back(v.idx());
+    const auto it = std::min_element(ids.begin(), ids.end());
+    orders.emplace_back(*it, ids[(it - ids.begin() + 1) % ids.size()]);
+  }
+  return orders;
+}
+}  // namespace
+
+PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& options,
+                                const std::string& name) {
+  PreparedSurface out;
+  CgalMesh m = to_cgal(input);
+  refuse_self_intersections(m, name);
+
+  // Orientation: each component bounds a volume (cavities nested inside point into them).
+  auto component = m.add_property_map<CFace, std::size_t>("f:component", 0).first;
+  out.components = PMP::connected_components(m, component);
+  const auto before = face_orders(m);
+  PMP::orient_to_bound_a_volume(m);
+  const auto after = face_orders(m);
+  std::vector<char> flipped(out.components, 0);
+  for (CFace f : m.faces())
+    if (before[f.idx()] != after[f.idx()]) flipped[component[f]] = 1;
+  out.flipped_components = std::count(flipped.begin(), flipped.end(), 1);
+  if (out.flipped_components)
+    out.warnings.push_back(fmt::format("{}: {} of {} components were inside-out and were flipped",
+                                       name, out.flipped_components, out.components));
+
+  out.size = options.size > 0 ? options.size : median_edge_length(m);
+  auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;
+  PMP::detect_sharp_edges(m, options.feature_angle, feature);
+  if (options.remesh) {
+    // Feature edges are constrained: split and collapsed along their curve but never flipped or
+    // smoothed, and feature corners (not exactly two feature edges) stay. Long feature edges are
+    // split first so the remesher can treat them like others. (relax_constraints, which slides
+    // feature vertices, moved them off a CAD cylinder's rims by 0.5 h in CGAL 5.5.)
+    auto corner = m.add_property_map<CVertex, bool>("v:corner", false).first;
+    for (CVertex v : m.vertices()) {
+      int n = 0;
+      for (auto h : CGAL::halfedges_around_target(v, m)) n += feature[m.edge(h)];
+      corner[v] = n > 0 && n != 2;
+    }
+    std::vector<CEdge> feature_edges;
+    for (CEdge e : m.edges())
+      if (feature[e]) feature_edges.push_back(e);
+    // CGAL splits edges above 4/3 and collapses below 4/5 of its target. Aiming it at 1.05 h puts
+    // the split threshold at 1.4 h, the top of the band users judge ([0.7 h, 1.4 h]); at h itself
+    // the uncollapsible short edges left 6% of a CAD part's edges below 0.7 h.
+    const double target = 1.05 * out.size;
+    PMP::split_long_edges(feature_edges, target, m, CGAL::parameters::edge_is_constrained_map(feature));
+    PMP::isotropic_remeshing(faces(m), target, m,
+                             CGAL::parameters::number_of_iterations(options.iterations)
+                                 .edge_is_constrained_map(feature)
+                                 .vertex_is_constrained_map(corner)
+                                 .number_of_relaxation_steps(3));
+    m.collect_garbage();
+    if (PMP::does_self_intersect(m))
+      throw std::runtime_error(fmt::format(
+          "{}: remeshing to size {:.4g} made the surface self-intersect (thin walls or gaps "
+          "below the size); use a smaller --size",
+          name, out.size));
+  }
+  out.mesh = to_openmesh(m);
+  out.feature_edge = edge_flags(m, feature, out.mesh);
+  return out;
+}
+
+std::size_t count_self_intersections(const SurfaceMesh& triangles) {
+  const CgalMesh m = to_cgal(triangles);
+  std::vector<std::pair<CFace, CFace>> pairs;
+  PMP::self_intersections(m, std::back_inserter(pairs));
+  return pairs.size();
+}
+
+double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing) {
+  const CgalMesh ma = to_cgal(a), mb = to_cgal(b);
+  const auto np = CGAL::parameters::number_of_points_per_distance_unit(1.0 / spacing);
+  return PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(ma, mb, np, np);
+}
+
+std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle) {
+  CgalMesh m = to_cgal(triangles);
+  auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;
+  PMP::detect_sharp_edges(m, angle, feature);
+  return edge_flags(m, feature, triangles);
+}
+
+}  // namespace plaster::front

@@ -1,0 +1,49 @@
+// Surface preparation: self-intersection check, outward orientation, remeshing to size h with
+// sharp features kept (CGAL Polygon Mesh Processing behind a plain interface).
+#pragma once
+
+#include "mesher/core/surface_mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace plaster::front {
+
+struct SurfaceOptions {
+  double size = 0;            ///< target edge length h; 0 = the input's median edge length
+  double feature_angle = 40;  ///< dihedral angle (degrees) above which an edge is a sharp feature
+  int iterations = 10;        ///< isotropic remeshing iterations
+  bool remesh = true;         ///< false: keep the input triangles (still checked and oriented)
+};
+
+/// A closed, outward-oriented, non-self-intersecting triangle surface and its sharp features.
+struct PreparedSurface {
+  SurfaceMesh mesh;                ///< triangles only
+  std::vector<char> feature_edge;  ///< per edge of `mesh`: 1 on a sharp feature curve
+  double size = 0;                 ///< the h used
+  std::size_t components = 0;      ///< connected components (bodies and cavities)
+  std::size_t flipped_components = 0;  ///< components whose orientation was reversed
+  std::vector<std::string> warnings;
+};
+
+/// Triangulates polygons, refuses self-intersections (exact predicates; InputError with the
+/// number of intersecting face pairs and a location), orients every component so the surface
+/// bounds a volume (outer shells outward, nested cavities inward: an inside-out input is flipped,
+/// not refused), detects sharp edges, and remeshes isotropically to h keeping feature curves
+/// (feature vertices slide along them, feature corners stay). `name` prefixes messages.
+/// Throws std::runtime_error if the remeshed surface self-intersects (h too coarse for the part).
+PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& options,
+                                const std::string& name);
+
+/// Number of face pairs of a closed triangle surface that intersect (exact predicates), for tests
+/// and the mesher's checks on fronts.
+std::size_t count_self_intersections(const SurfaceMesh& triangles);
+
+/// Symmetric (two-sided) distance between two triangle surfaces, sampled on both (CGAL's
+/// approximate Hausdorff distance with the given sample spacing).
+double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing);
+
+/// Edges of `mesh` whose dihedral angle exceeds `angle` degrees (1 = sharp), parallel to edges.
+std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle);
+
+}  // namespace plaster::front

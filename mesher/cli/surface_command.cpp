@@ -1,0 +1,83 @@
+// `plaster surface IN -o OUT`: the prepared surface the mesher starts from (or its quad front).
+#include "front/prepare_surface.h"
+#include "front/quad_front.h"
+#include "io/hex_mesh_io.h"
+#include "io/surface_io.h"
+#include "mesher/cli/commands.h"
+#include "mesher/core/error.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace plaster::cli {
+
+namespace {
+void write_polygon_surface(const std::string& path, const SurfaceMesh& mesh) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".vtu") return io::write_surface(path, mesh);
+  std::vector<Vec3> points;
+  for (auto v : mesh.vertices()) points.emplace_back(mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]);
+  std::vector<std::vector<int>> polygons;
+  for (auto f : mesh.faces()) {
+    polygons.emplace_back();
+    for (auto v : mesh.fv_range(f)) polygons.back().push_back(v.idx());
+  }
+  io::write_polygons_vtu(path, points, polygons);
+}
+}  // namespace
+
+Action add_surface_command(CLI::App& app) {
+  struct Options {
+    std::string input, output;
+    front::SurfaceOptions surface;
+    bool quads = false, quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "surface",
+      "Check, orient and remesh a closed surface (STL, OFF, OBJ, PLY) the way `plaster mesh` "
+      "does, and write it: triangles of edge length ~h with sharp feature curves kept, or with "
+      "--quads the starting quad front (each triangle split into 3 quads). Quad input is "
+      "triangulated first.");
+  sub->add_option("IN", o->input, "closed surface")->required();
+  sub->add_option("-o,--output", o->output, "prepared surface (.off .stl .obj .ply .vtu)")->required();
+  sub->add_option("--size", o->surface.size, "target edge length h (default: median input edge)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--feature-angle", o->surface.feature_angle,
+                  "dihedral angle in degrees above which an edge is kept as a sharp feature")
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--iterations", o->surface.iterations, "remeshing iterations")->check(CLI::Range(0, 100));
+  sub->add_flag("--quads", o->quads, "write the quad front instead of the triangles (not .stl)");
+  sub->add_flag("-q,--quiet", o->quiet, "no summary on stderr");
+  return [o] {
+    io::SurfaceReadReport read;
+    const SurfaceMesh input = io::read_surface(o->input, &read);
+    const front::PreparedSurface s = front::prepare_surface(input, o->surface, o->input);
+    if (!o->quiet) {
+      for (const auto& w : read.warnings) fmt::print(stderr, "plaster: warning: {}\n", w);
+      for (const auto& w : s.warnings) fmt::print(stderr, "plaster: warning: {}\n", w);
+    }
+    if (o->quads) {
+      std::string ext = std::filesystem::path(o->output).extension().string();
+      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (ext == ".stl") throw InputError(fmt::format("{}: STL cannot hold quads; use .off .obj .ply .vtu", o->output));
+      write_polygon_surface(o->output, front::quad_surface(front::split_into_quads(s.mesh)));
+    } else {
+      write_polygon_surface(o->output, s.mesh);
+    }
+    if (!o->quiet) {
+      std::size_t features = 0;
+      for (char f : s.feature_edge) features += f;
+      fmt::print(stderr, "{}: {} triangles, {} vertices, h = {:.4g}, {} feature edges, {} components\n",
+                 o->output, s.mesh.n_faces(), s.mesh.n_vertices(), s.size, features, s.components);
+    }
+    return 0;
+  };
+}
+
+}  // namespace plaster::cli

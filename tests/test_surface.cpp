@@ -1,0 +1,277 @@
+// Surface preparation: remeshing quality measured here (not by the remesher), features kept,
+// topology unchanged, orientation repaired, self-intersections refused; the quad front.
+#include "front/prepare_surface.h"
+#include "front/quad_front.h"
+#include "io/surface_io.h"
+#include "mesher/core/error.h"
+#include "tests/support/run_command.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+
+using namespace plaster;
+
+namespace {
+Vec3 point(const SurfaceMesh& m, SurfaceMesh::VertexHandle v) {
+  const auto& p = m.point(v);
+  return {p[0], p[1], p[2]};
+}
+
+struct RemeshStats {
+  double edges_in_band = 0;      // fraction of edges with length in [0.7h, 1.4h]
+  double good_angles_30 = 0;     // fraction of triangles with min angle ≥ 30°
+  double good_angles_25 = 0;
+  double distance = 0;           // two-sided distance to the input
+  double diagonal = 0;           // bounding-box diagonal of the input
+  long euler = 0;
+};
+
+double bbox_diagonal(const SurfaceMesh& m) {
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (auto v : m.vertices()) lo = lo.cwiseMin(point(m, v)), hi = hi.cwiseMax(point(m, v));
+  return (hi - lo).norm();
+}
+
+RemeshStats measure(const SurfaceMesh& input, const front::PreparedSurface& s) {
+  RemeshStats r;
+  const SurfaceMesh& m = s.mesh;
+  std::size_t in_band = 0;
+  for (auto e : m.edges()) {
+    const auto h = m.halfedge_handle(e, 0);
+    const double l = (point(m, m.to_vertex_handle(h)) - point(m, m.from_vertex_handle(h))).norm();
+    in_band += l >= 0.7 * s.size && l <= 1.4 * s.size;
+  }
+  r.edges_in_band = double(in_band) / m.n_edges();
+  std::size_t good30 = 0, good25 = 0;
+  for (auto f : m.faces()) {
+    std::vector<Vec3> p;
+    for (auto v : m.fv_range(f)) p.push_back(point(m, v));
+    double min_angle = 180;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
+      min_angle = std::min(min_angle, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
+    }
+    good30 += min_angle >= 30;
+    good25 += min_angle >= 25;
+  }
+  r.good_angles_30 = double(good30) / m.n_faces();
+  r.good_angles_25 = double(good25) / m.n_faces();
+  r.diagonal = bbox_diagonal(input);
+  r.distance = front::two_sided_distance(input, m, 0.05 * s.size);
+  r.euler = long(m.n_vertices()) - long(m.n_edges()) + long(m.n_faces());
+  return r;
+}
+
+long euler(const SurfaceMesh& m) { return long(m.n_vertices()) - long(m.n_edges()) + long(m.n_faces()); }
+
+struct ModelCase {
+  std::string file;
+  double size_factor;  // h as a multiple of the bounding-box diagonal
+  bool cad;            // many sharp features: the angle goal is 25°
+};
+
+class Remeshing : public ::testing::TestWithParam<ModelCase> {};
+}  // namespace
+
+TEST_P(Remeshing, MeetsEdgeLengthAngleAndDistanceGoals) {
+  const ModelCase& c = GetParam();
+  const SurfaceMesh input = io::read_surface(test::source(c.file));
+  front::SurfaceOptions o;
+  o.size = c.size_factor * bbox_diagonal(input);
+  const front::PreparedSurface s = front::prepare_surface(input, o, c.file);
+  const RemeshStats r = measure(input, s);
+  RecordProperty("edges_in_band", std::to_string(r.edges_in_band));
+  std::printf("%s h=%.3g: edges in band %.4f, angles>=30 %.4f, >=25 %.4f, distance %.4g (limit %.4g)\n",
+              c.file.c_str(), s.size, r.edges_in_band, r.good_angles_30, r.good_angles_25, r.distance,
+              std::max(0.002 * r.diagonal, 0.25 * s.size));
+  EXPECT_GE(r.edges_in_band, 0.95);
+  EXPECT_GE(c.cad ? r.good_angles_25 : r.good_angles_30, 0.99);
+  EXPECT_LE(r.distance, std::max(0.002 * r.diagonal, 0.25 * s.size));
+  EXPECT_EQ(r.euler, euler(input)) << "genus changed";
+  EXPECT_EQ(front::count_self_intersections(s.mesh), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, Remeshing,
+    ::testing::Values(ModelCase{"models/sphere.stl", 0.06, false},
+                      ModelCase{"models/torus.stl", 0.05, false},
+                      ModelCase{"models/cube.stl", 0.05, true},
+                      ModelCase{"models/lbracket.stl", 0.04, true},
+                      ModelCase{"models/plate.stl", 0.05, true},
+                      ModelCase{"models/cad_cylinder.stl", 0.05, true},
+                      ModelCase{"models/bracket_cad.stl", 0.03, true}),
+    [](const auto& info) { return std::filesystem::path(info.param.file).stem().string(); });
+
+namespace {
+// Input feature segments from dihedral angles computed here with OpenMesh (not CGAL).
+std::vector<std::pair<Vec3, Vec3>> feature_segments(SurfaceMesh m, double angle_degrees) {
+  m.request_face_normals();
+  m.update_face_normals();
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (auto e : m.edges()) {
+    const auto h = m.halfedge_handle(e, 0);
+    const auto n0 = m.normal(m.face_handle(h)), n1 = m.normal(m.opposite_face_handle(h));
+    const double deviation = std::acos(std::clamp(OpenMesh::dot(n0, n1), -1.0, 1.0)) * 180 / std::numbers::pi;
+    if (deviation > angle_degrees)
+      segments.emplace_back(point(m, m.from_vertex_handle(h)), point(m, m.to_vertex_handle(h)));
+  }
+  return segments;
+}
+
+double distance_to_segments(const Vec3& p, const std::vector<std::pair<Vec3, Vec3>>& segments) {
+  double best = 1e300;
+  for (const auto& [a, b] : segments) {
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * (b - a) - p).norm());
+  }
+  return best;
+}
+}  // namespace
+
+TEST(SurfacePreparation, CadPartKeepsItsSharpEdges) {
+  const SurfaceMesh input = io::read_surface(test::source("models/bracket_cad.stl"));
+  const auto input_features = feature_segments(input, 40);
+  ASSERT_GT(input_features.size(), 50u);
+  front::SurfaceOptions o;
+  o.size = 1.0;
+  const front::PreparedSurface s = front::prepare_surface(input, o, "bracket_cad");
+  const double diagonal = bbox_diagonal(input);
+  // Every output feature vertex lies on an input feature curve ...
+  std::size_t output_features = 0;
+  for (auto e : s.mesh.edges()) {
+    if (!s.feature_edge[e.idx()]) continue;
+    ++output_features;
+    const auto h = s.mesh.halfedge_handle(e, 0);
+    for (auto v : {s.mesh.from_vertex_handle(h), s.mesh.to_vertex_handle(h)})
+      EXPECT_LT(distance_to_segments(point(s.mesh, v), input_features), 1e-6 * diagonal);
+  }
+  // ... and the input's feature curves are covered: every input feature segment's midpoint is
+  // within the output's feature polylines' chord error of an output feature edge.
+  std::vector<std::pair<Vec3, Vec3>> output_segments;
+  for (auto e : s.mesh.edges())
+    if (s.feature_edge[e.idx()]) {
+      const auto h = s.mesh.halfedge_handle(e, 0);
+      output_segments.emplace_back(point(s.mesh, s.mesh.from_vertex_handle(h)),
+                                   point(s.mesh, s.mesh.to_vertex_handle(h)));
+    }
+  for (const auto& [a, b] : input_features)
+    EXPECT_LT(distance_to_segments(0.5 * (a + b), output_segments), 0.05 * o.size);
+  EXPECT_GT(output_features, 100u);
+}
+
+TEST(SurfacePreparation, InsideOutSurfaceIsFlipped) {
+  const SurfaceMesh input = io::read_surface(test::source("tests/data/bad/inside_out.off"));
+  front::SurfaceOptions o;
+  o.remesh = false;
+  const front::PreparedSurface s = front::prepare_surface(input, o, "inside_out");
+  EXPECT_EQ(s.flipped_components, 1u);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  // Signed volume from the divergence theorem is now positive.
+  double volume = 0;
+  for (auto f : s.mesh.faces()) {
+    std::vector<Vec3> p;
+    for (auto v : s.mesh.fv_range(f)) p.push_back(point(s.mesh, v));
+    volume += p[0].dot(p[1].cross(p[2])) / 6;
+  }
+  EXPECT_NEAR(volume, 1.0 / 6, 1e-12);
+}
+
+TEST(SurfacePreparation, NestedCavityIsKeptPointingIntoTheCavity) {
+  // A sphere inside a sphere, both written outward: the inner one bounds a cavity and is flipped.
+  SurfaceMesh outer = io::read_surface(test::source("models/sphere.stl"));
+  const SurfaceMesh copy = outer;
+  std::vector<SurfaceMesh::VertexHandle> inner;
+  for (auto v : copy.vertices()) inner.push_back(outer.add_vertex(0.5 * copy.point(v)));
+  for (auto f : copy.faces()) {
+    std::vector<SurfaceMesh::VertexHandle> face;
+    for (auto v : copy.fv_range(f)) face.push_back(inner[v.idx()]);
+    outer.add_face(face);
+  }
+  front::SurfaceOptions o;
+  o.remesh = false;
+  const front::PreparedSurface s = front::prepare_surface(outer, o, "hollow");
+  EXPECT_EQ(s.components, 2u);
+  EXPECT_EQ(s.flipped_components, 1u);
+}
+
+TEST(SurfacePreparation, SelfIntersectionIsRefusedWithCountAndLocation) {
+  // Two overlapping spheres as one surface.
+  SurfaceMesh m = io::read_surface(test::source("models/sphere.stl"));
+  const SurfaceMesh copy = m;
+  std::vector<SurfaceMesh::VertexHandle> shifted;
+  for (auto v : copy.vertices()) shifted.push_back(m.add_vertex(copy.point(v) + OpenMesh::Vec3d(3, 0, 0)));
+  for (auto f : copy.faces()) {
+    std::vector<SurfaceMesh::VertexHandle> face;
+    for (auto v : copy.fv_range(f)) face.push_back(shifted[v.idx()]);
+    m.add_face(face);
+  }
+  try {
+    front::prepare_surface(m, {}, "two_spheres");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("two_spheres: self-intersecting:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pairs of faces intersect (first near"), std::string::npos);
+  }
+}
+
+TEST(QuadFront, EveryTriangleBecomesThreeConformingQuads) {
+  const SurfaceMesh tri = io::read_surface(test::source("models/torus.off"));
+  const front::QuadFront q = front::split_into_quads(tri);
+  ASSERT_EQ(q.quads.size(), 3 * tri.n_faces());
+  EXPECT_EQ(q.points.size(), tri.n_vertices() + tri.n_edges() + tri.n_faces());
+  // Conforming and consistently oriented: every directed quad edge appears once, its reverse once.
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& quad : q.quads)
+    for (int k = 0; k < 4; ++k) ++directed[{quad[k], quad[(k + 1) % 4]}];
+  for (const auto& [edge, count] : directed) {
+    EXPECT_EQ(count, 1);
+    EXPECT_EQ(directed.count({edge.second, edge.first}), 1u);
+  }
+  // Patch structure: each quad's mid nodes are the midpoints of its triangle's edges, the centre
+  // is the centroid, and each quad's normal agrees with its triangle's.
+  for (std::size_t t = 0; t < q.patch_corners.size(); ++t) {
+    const auto& c = q.patch_corners[t];
+    for (int k = 0; k < 3; ++k)
+      EXPECT_LT((q.points[q.patch_mids[t][k]] - 0.5 * (q.points[c[k]] + q.points[c[(k + 1) % 3]])).norm(), 1e-12);
+    const Vec3 centroid = (q.points[c[0]] + q.points[c[1]] + q.points[c[2]]) / 3;
+    EXPECT_LT((q.points[q.patch_centres[t]] - centroid).norm(), 1e-12);
+    const Vec3 n = (q.points[c[1]] - q.points[c[0]]).cross(q.points[c[2]] - q.points[c[0]]);
+    for (int k = 0; k < 3; ++k) {
+      const auto& quad = q.quads[3 * t + k];
+      const Vec3 nq = (q.points[quad[2]] - q.points[quad[0]]).cross(q.points[quad[3]] - q.points[quad[1]]);
+      EXPECT_GT(nq.dot(n), 0);
+    }
+  }
+}
+
+TEST(SurfaceCommand, WritesPreparedTrianglesOrQuadsAndRefusesBadInput) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("plaster-surface-test-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string plaster = test::bin("plaster");
+  auto r = test::run_command(plaster + " surface " + test::source("models/lbracket.stl") + " -o " +
+                             (dir / "l.off").string() + " --size 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const SurfaceMesh l = io::read_surface(dir / "l.off");
+  EXPECT_EQ(euler(l), 2);
+  r = test::run_command(plaster + " surface " + test::source("models/lbracket.stl") + " -o " +
+                        (dir / "q.obj").string() + " --size 2 --quads");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const SurfaceMesh q = io::read_surface(dir / "q.obj");
+  EXPECT_EQ(q.n_faces(), 3 * l.n_faces());
+  for (auto f : q.faces()) EXPECT_EQ(q.valence(f), 4u);
+  for (const char* bad : {"open.off", "nonmanifold_edge.off", "misoriented.off"}) {
+    const fs::path out = dir / "never.off";
+    r = test::run_command(plaster + " surface " + test::source(std::string("tests/data/bad/") + bad) +
+                          " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
