@@ -1,4 +1,5 @@
 add_library(plaster_front
   prepare_surface.cpp
-  quad_front.cpp)
+  quad_front.cpp
+  layers.cpp)
 target_link_libraries(plaster_front PUBLIC plaster_core PRIVATE CGAL::CGAL fmt::fmt)

@@ -5,9 +5,11 @@
 #include "mesher/core/error.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -162,6 +164,18 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
                                  .edge_is_constrained_map(feature)
                                  .vertex_is_constrained_map(corner)
                                  .number_of_relaxation_steps(3));
+    // Feature vertices never move, so interior vertices can end up close to a feature curve and
+    // leave slivers along it (a cube at h = 1: 1.5% of triangles under 30°, the worst 11°).
+    // Angle smoothing with Delaunay flips (projected back onto the input) removes them.
+    auto on_feature = m.add_property_map<CVertex, bool>("v:on_feature", false).first;
+    for (CEdge e : m.edges())
+      if (feature[e]) on_feature[m.vertex(e, 0)] = on_feature[m.vertex(e, 1)] = true;
+    PMP::angle_and_area_smoothing(faces(m), m,
+                                  CGAL::parameters::number_of_iterations(3)
+                                      .use_area_smoothing(false)
+                                      .use_safety_constraints(true)
+                                      .vertex_is_constrained_map(on_feature)
+                                      .edge_is_constrained_map(feature));
     m.collect_garbage();
     if (PMP::does_self_intersect(m))
       throw std::runtime_error(fmt::format(
@@ -179,6 +193,12 @@ std::size_t count_self_intersections(const SurfaceMesh& triangles) {
   std::vector<std::pair<CFace, CFace>> pairs;
   PMP::self_intersections(m, std::back_inserter(pairs));
   return pairs.size();
+}
+
+bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b) {
+  const CgalMesh ma = to_cgal(a), mb = to_cgal(b);
+  return PMP::do_intersect(ma, mb, CGAL::parameters::do_overlap_test_of_bounded_sides(false),
+                           CGAL::parameters::do_overlap_test_of_bounded_sides(false));
 }
 
 double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing) {

@@ -39,6 +39,10 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
 /// and the mesher's checks on fronts.
 std::size_t count_self_intersections(const SurfaceMesh& triangles);
 
+/// True when a face of one triangle surface intersects a face of the other (exact predicates;
+/// whether one surface encloses the other is not considered).
+bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b);
+
 /// Symmetric (two-sided) distance between two triangle surfaces, sampled on both (CGAL's
 /// approximate Hausdorff distance with the given sample spacing).
 double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing);

@@ -1,0 +1,259 @@
+// Hex layers advanced inward from the quad front (see layers.h).
+#include "front/layers.h"
+
+#include "front/quad_front.h"
+#include "mesher/core/hex_element.h"
+#include "mesher/core/quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace plaster::front {
+
+Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points) {
+  const QuadFront q = split_into_quads(surface.mesh);
+  points = q.points;
+  Front f;
+  f.corners = q.patch_corners;
+  f.mids = q.patch_mids;
+  f.centres = q.patch_centres;
+  const SurfaceMesh& m = surface.mesh;
+  for (auto face : m.faces()) {
+    std::array<char, 3> flags{};
+    int k = 0;
+    for (auto h : m.fh_range(face)) flags[k++] = surface.feature_edge[m.edge_handle(h).idx()];
+    f.feature.push_back(flags);
+  }
+  return f;
+}
+
+SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points) {
+  SurfaceMesh m;
+  std::map<int, SurfaceMesh::VertexHandle> handle;
+  for (const auto& t : front.corners)
+    for (int v : t)
+      if (!handle.count(v)) handle[v] = m.add_vertex({points[v].x(), points[v].y(), points[v].z()});
+  for (const auto& t : front.corners) m.add_face(handle[t[0]], handle[t[1]], handle[t[2]]);
+  return m;
+}
+
+namespace {
+// Around each corner node: its patches, and which sector (maximal fan between feature edges)
+// each belongs to.
+struct CornerFans {
+  std::vector<int> nodes;                                   // distinct corner node ids
+  std::map<int, std::size_t> index;                         // node id → position in `nodes`
+  std::vector<std::vector<std::pair<int, int>>> incidences; // per node: (patch, local corner)
+  std::vector<std::vector<int>> sector;                     // per node, per incidence: sector id
+  std::vector<int> sectors;                                 // per node: number of sectors
+  std::vector<std::vector<int>> neighbours;                 // per node: adjacent corner nodes
+};
+
+std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+CornerFans corner_fans(const Front& f) {
+  CornerFans c;
+  for (std::size_t t = 0; t < f.corners.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int v = f.corners[t][k];
+      auto [it, inserted] = c.index.try_emplace(v, c.nodes.size());
+      if (inserted) {
+        c.nodes.push_back(v);
+        c.incidences.emplace_back();
+        c.neighbours.emplace_back();
+      }
+      c.incidences[it->second].emplace_back(static_cast<int>(t), k);
+      for (int j : {f.corners[t][(k + 1) % 3], f.corners[t][(k + 2) % 3]}) {
+        auto& nb = c.neighbours[it->second];
+        if (std::find(nb.begin(), nb.end(), j) == nb.end()) nb.push_back(j);
+      }
+    }
+  c.sector.resize(c.nodes.size());
+  c.sectors.resize(c.nodes.size());
+  for (std::size_t i = 0; i < c.nodes.size(); ++i) {
+    const auto& inc = c.incidences[i];
+    // Two patches at this node are in one sector when they share a non-feature edge at it.
+    std::map<int, std::vector<std::size_t>> by_edge_end;  // other end of a non-feature edge → incidences
+    for (std::size_t j = 0; j < inc.size(); ++j) {
+      const auto [t, k] = inc[j];
+      if (!f.feature[t][k]) by_edge_end[f.corners[t][(k + 1) % 3]].push_back(j);
+      if (!f.feature[t][(k + 2) % 3]) by_edge_end[f.corners[t][(k + 2) % 3]].push_back(j);
+    }
+    std::vector<std::size_t> parent(inc.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (const auto& [end, js] : by_edge_end)
+      for (std::size_t j = 1; j < js.size(); ++j) parent[root(parent, js[j])] = root(parent, js[0]);
+    std::map<std::size_t, int> id;
+    for (std::size_t j = 0; j < inc.size(); ++j) {
+      const auto [it, inserted] = id.try_emplace(root(parent, j), static_cast<int>(id.size()));
+      c.sector[i].push_back(it->second);
+    }
+    c.sectors[i] = static_cast<int>(id.size());
+  }
+  return c;
+}
+
+// Outward offset direction d with n_s·d = 1 for every sector normal n_s (least squares), and the
+// unit average normal; falls back to the average normal where the sectors are nearly parallel.
+std::pair<Vec3, Vec3> offset_direction(const std::vector<Vec3>& sector_normals, const Vec3& average) {
+  const Vec3 n = average.normalized();
+  if (sector_normals.size() < 2) return {n, n};
+  Mat3 A = Mat3::Zero();
+  Vec3 b = Vec3::Zero();
+  for (const Vec3& s : sector_normals) {
+    A += s * s.transpose();
+    b += s;
+  }
+  // With two sectors A has rank 2: regularise along the feature direction so d stays in their span.
+  A += 1e-9 * Mat3::Identity();
+  const Vec3 d = A.ldlt().solve(b);
+  if (!d.allFinite() || d.norm() > 3.0 || d.dot(n) <= 0.3) return {n, n};
+  return {d, n};
+}
+}  // namespace
+
+Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<Hex>& hexes,
+                    const LayerOptions& options) {
+  const CornerFans fans = corner_fans(front);
+  const std::size_t n = fans.nodes.size();
+  // Patch normals (area-weighted) and corner angles, from the current positions.
+  std::vector<Vec3> direction(n), normal(n);
+  std::vector<double> length(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<Vec3> sector_normals(fans.sectors[i], Vec3::Zero());
+    Vec3 average = Vec3::Zero();
+    for (std::size_t j = 0; j < fans.incidences[i].size(); ++j) {
+      const auto [t, k] = fans.incidences[i][j];
+      const Vec3& p = points[front.corners[t][k]];
+      const Vec3 a = points[front.corners[t][(k + 1) % 3]] - p, b = points[front.corners[t][(k + 2) % 3]] - p;
+      const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+      const Vec3 face_normal = a.cross(b).normalized();
+      sector_normals[fans.sector[i][j]] += angle * face_normal;
+      average += angle * face_normal;
+    }
+    for (Vec3& s : sector_normals) s.normalize();
+    std::tie(direction[i], normal[i]) = offset_direction(sector_normals, average);
+    for (int j : fans.neighbours[i]) length[i] += (points[j] - points[fans.nodes[i]]).norm();
+    length[i] /= fans.neighbours[i].size();
+  }
+  // Thickness from the local edge length, smoothed once over the neighbours.
+  std::vector<double> thickness(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = 0;
+    for (int j : fans.neighbours[i]) s += length[fans.index.at(j)];
+    thickness[i] = options.thickness_ratio * 0.5 * (length[i] + s / fans.neighbours[i].size());
+  }
+  std::vector<Vec3> moved(n);
+  for (std::size_t i = 0; i < n; ++i) moved[i] = points[fans.nodes[i]] - thickness[i] * direction[i];
+  // Tangential relaxation of the new layer: non-feature nodes drift towards their neighbours'
+  // centroid within the tangent plane, which keeps the layer's quads even as the front shrinks.
+  for (int step = 0; step < options.relaxation_steps; ++step) {
+    std::vector<Vec3> next = moved;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (fans.sectors[i] > 1) continue;
+      Vec3 c = Vec3::Zero();
+      for (int j : fans.neighbours[i]) c += moved[fans.index.at(j)];
+      const Vec3 delta = c / fans.neighbours[i].size() - moved[i];
+      next[i] = moved[i] + 0.5 * (delta - delta.dot(normal[i]) * normal[i]);
+    }
+    moved = std::move(next);
+  }
+
+  Front inner = front;
+  std::map<int, int> new_id;  // old front node → its offset node
+  for (std::size_t i = 0; i < n; ++i) {
+    new_id[fans.nodes[i]] = static_cast<int>(points.size());
+    points.push_back(moved[i]);
+  }
+  for (std::size_t t = 0; t < front.corners.size(); ++t) {
+    const auto& c = front.corners[t];
+    for (int k = 0; k < 3; ++k) {
+      inner.corners[t][k] = new_id.at(c[k]);
+      const auto [it, inserted] = new_id.try_emplace(front.mids[t][k], static_cast<int>(points.size()));
+      if (inserted) points.push_back(0.5 * (moved[fans.index.at(c[k])] + moved[fans.index.at(c[(k + 1) % 3])]));
+      inner.mids[t][k] = it->second;
+    }
+    inner.centres[t] = static_cast<int>(points.size());
+    new_id[front.centres[t]] = inner.centres[t];
+    points.push_back((moved[fans.index.at(c[0])] + moved[fans.index.at(c[1])] + moved[fans.index.at(c[2])]) / 3.0);
+    // One hex per quad; the quad's outward normal points away from the new layer, so its
+    // reversed order is the VTK bottom face and the offset quad the top.
+    for (int k = 0; k < 3; ++k) {
+      const std::array<int, 4> q = {c[k], front.mids[t][k], front.centres[t], front.mids[t][(k + 2) % 3]};
+      hexes.push_back({q[0], q[3], q[2], q[1], new_id.at(q[0]), new_id.at(q[3]), new_id.at(q[2]), new_id.at(q[1])});
+    }
+  }
+  return inner;
+}
+
+Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options) {
+  Layers out;
+  out.inner = make_front(surface, out.mesh.points);
+  out.surface_nodes = out.mesh.points.size();
+  const bool automatic = options.max_layers < 0;
+  const int limit = automatic ? options.automatic_limit : options.max_layers;
+
+  // A layer candidate: the mesh with the layer added, and its inner front.
+  struct Candidate {
+    std::vector<Vec3> points;
+    std::vector<Hex> hexes;
+    Front front;
+  };
+  const auto try_layer = [&](const std::vector<Vec3>& points, const std::vector<Hex>& hexes,
+                             const Front& from, std::string& reason) -> std::optional<Candidate> {
+    Candidate c{points, hexes, {}};
+    c.front = advance_layer(from, c.points, c.hexes, options);
+    const HexMesh layer{c.points, {c.hexes.begin() + hexes.size(), c.hexes.end()}};
+    const QualitySummary q = summarize_quality(layer);
+    if (q.inverted) {
+      reason = std::to_string(q.inverted) + " hexes of the layer would be inverted";
+      return std::nullopt;
+    }
+    if (q.min_scaled_jacobian < options.min_scaled_jacobian) {
+      reason = "a hex of the layer would have scaled Jacobian below " +
+               std::to_string(options.min_scaled_jacobian);
+      return std::nullopt;
+    }
+    const SurfaceMesh inner = front_surface(c.front, c.points), outer = front_surface(from, c.points);
+    if (count_self_intersections(inner) > 0) {
+      reason = "the fronts would collide (the new front self-intersects)";
+      return std::nullopt;
+    }
+    if (surfaces_intersect(inner, outer)) {
+      reason = "the new front would cross the previous one";
+      return std::nullopt;
+    }
+    return c;
+  };
+
+  std::string reason;
+  std::optional<Candidate> next =
+      limit > 0 ? try_layer(out.mesh.points, out.mesh.hexes, out.inner, reason) : std::nullopt;
+  if (limit <= 0) reason = "no layers requested";
+  for (int layer = 1; next && layer <= limit; ++layer) {
+    // Automatic mode keeps room for the core: the layer after this one must fit too. The probe is
+    // the next iteration's candidate.
+    std::optional<Candidate> after;
+    if (layer < limit || automatic) after = try_layer(next->points, next->hexes, next->front, reason);
+    if (automatic && !after) {
+      reason = "no room for another layer after layer " + std::to_string(layer - 1) + ": " + reason;
+      break;
+    }
+    out.hexes_per_layer.push_back(next->hexes.size() - out.mesh.hexes.size());
+    out.hex_layer.resize(next->hexes.size(), layer);
+    out.mesh.points = std::move(next->points);
+    out.mesh.hexes = std::move(next->hexes);
+    out.inner = std::move(next->front);
+    next = std::move(after);
+    if (layer == limit) reason = "layer limit reached";
+  }
+  out.stop_reason = reason;
+  return out;
+}
+
+}  // namespace plaster::front

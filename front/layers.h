@@ -1,0 +1,64 @@
+// The plastering front: hex layers advanced inward from the quad front, with its patch structure.
+#pragma once
+
+#include "front/prepare_surface.h"
+#include "mesher/core/hex_mesh.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace plaster::front {
+
+/// The front between layers: triangle patches over node ids of the growing mesh. Each patch has
+/// 3 corner nodes, the mid node of each edge k→k+1 and a centre node; its 3 quads are
+/// (corner k, mid k, centre, mid k−1). The front is a closed, outward-oriented 2-manifold.
+struct Front {
+  std::vector<std::array<int, 3>> corners;
+  std::vector<std::array<int, 3>> mids;
+  std::vector<int> centres;
+  std::vector<std::array<char, 3>> feature;  ///< edge k→k+1 of the patch lies on a sharp feature
+};
+
+struct LayerOptions {
+  int max_layers = -1;           ///< −1: automatic (until a stop condition), else at most this many
+  int automatic_limit = 8;       ///< cap of the automatic mode
+  double thickness_ratio = 0.4;  ///< layer thickness / local front edge length
+  double min_scaled_jacobian = 0.3;  ///< a layer with a worse hex is not added (front stops)
+  int relaxation_steps = 2;      ///< tangential relaxation sweeps of each new layer
+};
+
+/// Hex layers and the inner front they leave.
+struct Layers {
+  HexMesh mesh;                    ///< points: surface nodes first, then each layer's nodes
+  std::vector<int> hex_layer;      ///< per hex: its layer, 1 = at the surface
+  std::vector<std::size_t> hexes_per_layer;
+  Front inner;                     ///< the innermost front (the surface itself with no layers)
+  std::size_t surface_nodes = 0;   ///< points [0, surface_nodes) lie on the prepared surface
+  std::string stop_reason;         ///< why no further layer was added
+};
+
+/// Builds the front of a prepared surface: the triangle-split quads with patch structure,
+/// corner nodes numbered like the surface's vertices.
+Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points);
+
+/// Offsets every front node inward: direction from the angle-weighted normals of the front
+/// sectors around each corner (sectors separated by feature edges; with several sectors d solves
+/// n_s·d = 1 in the least-squares sense, so the layer stays parallel to every face), thickness
+/// thickness_ratio × the local edge length smoothed over neighbours, tangential relaxation of
+/// non-feature nodes, then mids and centres at the new edge midpoints and centroids. Appends the
+/// new nodes to `points` and returns the new front and one hex per front quad (VTK order, the
+/// old front as bottom face).
+Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<Hex>& hexes,
+                    const LayerOptions& options);
+
+/// The front's corner triangles as a surface mesh over `points` (for intersection tests and
+/// the void fill).
+SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
+
+/// Advances layers while each new layer is valid and leaves room: all its hexes positive with
+/// min scaled Jacobian ≥ options.min_scaled_jacobian, its front free of self-intersections and
+/// not touching the previous front, and (automatic mode) one more layer would still fit.
+Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options);
+
+}  // namespace plaster::front
