@@ -38,7 +38,7 @@ add_subdirectory(mesher/core)   # plaster_core: HexMesh, hex element maths, qual
 add_subdirectory(io)            # plaster_io: surfaces and hex meshes in and out  (-> core)
 add_subdirectory(merge)         # plaster_merge: energy-based merge of hexes       (-> core)
 add_subdirectory(front)         # plaster_front: surface preparation, plastering   (-> merge, core)
-add_subdirectory(mesher)        # plaster_mesher + the CLI                         (-> io, core)
+add_subdirectory(mesher)        # plaster_mesher + the CLI                   (-> front, io, core)
 
 if(PLASTER_BUILD_TESTS OR PLASTER_BUILD_BENCH)
   add_subdirectory(tests/support)

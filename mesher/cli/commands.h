@@ -13,6 +13,9 @@ using Action = std::function<int()>;
 /// `plaster quality MESH [--json] [-o OUT]`.
 Action add_quality_command(CLI::App& app);
 
+/// `plaster mesh IN -o OUT [--size h] [--layers N] [--report R.json] [--shell-only] [-q]`.
+Action add_mesh_command(CLI::App& app);
+
 /// `plaster surface IN -o OUT [--size h] [--feature-angle a] [--quads]`.
 Action add_surface_command(CLI::App& app);
 

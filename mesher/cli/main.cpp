@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     plaster::cli::Action action = adder(app);
     commands.emplace_back(app.get_subcommands({})[before], std::move(action));
   };
+  add(&plaster::cli::add_mesh_command);
   add(&plaster::cli::add_surface_command);
   add(&plaster::cli::add_quality_command);
   add(&plaster::cli::add_merge_command);

@@ -1,0 +1,133 @@
+// `plaster mesh IN -o OUT.vtu`: the main job — closed surface to checked all-hex mesh.
+#include "io/atomic_file.h"
+#include "io/hex_mesh_io.h"
+#include "io/report.h"
+#include "io/surface_io.h"
+#include "mesher/cli/commands.h"
+#include "mesher/core/error.h"
+#include "mesher/core/hex_element.h"
+#include "mesher/core/quality.h"
+#include "mesher/mesh_pipeline.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+namespace plaster::cli {
+
+namespace {
+// Per node, the worst scaled Jacobian of the corners at it (for finding bad spots in ParaView).
+std::vector<double> worst_corner_per_node(const HexMesh& mesh) {
+  std::vector<double> worst(mesh.points.size(), 1.0);
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
+    const HexPoints x = hex_points(mesh, c);
+    for (int k = 0; k < 8; ++k)
+      worst[mesh.hexes[c][k]] = std::min(worst[mesh.hexes[c][k]], corner_scaled_jacobian(corner_jacobian(x, k)));
+  }
+  return worst;
+}
+
+nlohmann::json report_json(const std::string& input, const std::string& output,
+                           const mesher::MeshResult& r, const QualitySummary& q, double total_seconds) {
+  nlohmann::json seconds = nlohmann::json::object();
+  for (const auto& s : r.seconds) seconds[s.stage] = s.seconds;
+  seconds["total"] = total_seconds;
+  std::size_t layer_hexes = 0;
+  for (auto n : r.hexes_per_layer) layer_hexes += n;
+  nlohmann::json j = io::quality_json(q);
+  j["input"] = input;
+  j["output"] = output;
+  j["size"] = r.size;
+  j["surface"] = {{"triangles", r.surface_triangles}, {"feature_edges", r.surface_features}};
+  j["front"] = {{"layers", r.hexes_per_layer.size()},
+                {"hexes_per_layer", r.hexes_per_layer},
+                {"stop_reason", r.layer_stop_reason}};
+  j["regions"] = {{"layers", layer_hexes}, {"core", r.core.hexes}};
+  j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches}};
+  j["optimisation"] = {{"moves", r.optimisation.moves},
+                       {"min_scaled_jacobian_before", r.optimisation.min_scaled_jacobian_before},
+                       {"mean_corner_condition_before", r.optimisation.mean_condition_before}};
+  j["check"] = {{"ok", r.check.ok},
+                {"interior_faces", r.check.interior_faces},
+                {"boundary_faces", r.check.boundary_faces},
+                {"boundary_distance", r.boundary_distance},
+                {"boundary_distance_over_diagonal", r.boundary_distance / r.bounding_diagonal},
+                {"volume_error", r.input_volume != 0 ? (r.check.volume - r.input_volume) / r.input_volume : 0.0}};
+  j["seconds"] = seconds;
+  j["hexes_per_second"] = total_seconds > 0 ? q.hexes / total_seconds : 0.0;
+  j["warnings"] = r.warnings;
+  return j;
+}
+}  // namespace
+
+Action add_mesh_command(CLI::App& app) {
+  struct Options {
+    std::string input, output, report;
+    mesher::MeshOptions mesh;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand(
+      "mesh",
+      "Mesh a closed surface (STL, OFF, OBJ, PLY) into a conforming all-hex mesh: the surface is "
+      "checked, oriented and remeshed to size h (quads are triangulated), hex layers are plastered "
+      "inward, the remaining void is filled with TetGen tetrahedra split into 4 hexes each, the "
+      "mesh is smoothed and self-checked, and only a mesh that passes is written.");
+  sub->add_option("IN", o->input, "closed surface")->required();
+  sub->add_option("-o,--output", o->output, "hex mesh (.vtu, .vtk)")->required();
+  sub->add_option("--size", o->mesh.surface.size, "target edge length h (default: median input edge)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--feature-angle", o->mesh.surface.feature_angle, "sharp-edge angle in degrees (default 40)")
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--layers", o->mesh.layers.max_layers,
+                  "number of hex layers (default: automatic, until the fronts would collide, a layer "
+                  "would be poor, or no room is left for the core)")
+      ->check(CLI::Range(0, 100));
+  sub->add_flag("--shell-only", o->mesh.shell_only, "write only the layers (no core)");
+  sub->add_option("--report", o->report, "write a JSON report (quality, regions, seconds per stage)");
+  sub->add_flag("-q,--quiet", o->quiet, "no progress or summary on stderr");
+  return [o] {
+    const auto start = std::chrono::steady_clock::now();
+    const bool show = !o->quiet && isatty(fileno(stderr));
+    const auto progress = [&](const std::string& stage) {
+      if (show)
+        fmt::print(stderr, "\rplaster: {:<10} {:6.1f} s", stage,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    };
+    io::SurfaceReadReport read;
+    const SurfaceMesh input = io::read_surface(o->input, &read);
+    const mesher::MeshResult r = mesher::mesh_surface(input, o->mesh, o->input, progress);
+    const QualitySummary q = summarize_quality(r.mesh);
+    const HexQualityArrays arrays = hex_quality_arrays(r.mesh);
+    std::vector<double> region(r.region.begin(), r.region.end());
+    io::write_hex_mesh(o->output, r.mesh,
+                       {{"scaled_jacobian", arrays.scaled_jacobian}, {"condition", arrays.condition}, {"region", region}},
+                       {{"worst_corner_scaled_jacobian", worst_corner_per_node(r.mesh)}});
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!o->report.empty()) {
+      const nlohmann::json j = report_json(o->input, o->output, r, q, total);
+      io::write_atomically(o->report, [&](const std::filesystem::path& tmp) {
+        std::ofstream out(tmp);
+        out << j.dump(2) << "\n";
+        if (!out) throw std::runtime_error("cannot write report " + o->report);
+      });
+    }
+    if (!o->quiet) {
+      if (show) fmt::print(stderr, "\r");
+      for (const auto& w : read.warnings) fmt::print(stderr, "plaster: warning: {}\n", w);
+      for (const auto& w : r.warnings) fmt::print(stderr, "plaster: warning: {}\n", w);
+      fmt::print(stderr, "{}: {} hexes ({} layers, {} core), min SJ {:.3f}, mean SJ {:.3f}, mean corner κ {:.3f}, {:.2f} s\n",
+                 o->output, q.hexes, r.hexes_per_layer.size(), r.core.hexes, q.min_scaled_jacobian,
+                 q.mean_scaled_jacobian, q.mean_corner_condition, total);
+    }
+    return 0;
+  };
+}
+
+}  // namespace plaster::cli

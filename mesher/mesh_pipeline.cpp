@@ -1,0 +1,115 @@
+// The whole mesher (see mesh_pipeline.h).
+#include "mesher/mesh_pipeline.h"
+
+#include "mesher/core/hex_element.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <map>
+#include <stdexcept>
+
+namespace plaster::mesher {
+
+namespace {
+double enclosed_volume(const SurfaceMesh& m) {
+  double v = 0;
+  for (auto f : m.faces()) {
+    std::vector<OpenMesh::Vec3d> p;
+    for (auto u : m.fv_range(f)) p.push_back(m.point(u));
+    for (std::size_t k = 1; k + 1 < p.size(); ++k) v += OpenMesh::dot(p[0], OpenMesh::cross(p[k], p[k + 1])) / 6.0;
+  }
+  return v;
+}
+
+double diagonal(const SurfaceMesh& m) {
+  OpenMesh::Vec3d lo(1e300, 1e300, 1e300), hi = -lo;
+  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
+  return (hi - lo).norm();
+}
+
+// The boundary quads of a hex mesh as a triangle surface (each quad split along a diagonal).
+SurfaceMesh boundary_surface(const HexMesh& mesh) {
+  std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> faces;
+  for (const Hex& h : mesh.hexes)
+    for (const auto& f : kHexFaces) {
+      std::array<int, 4> q = {h[f[0]], h[f[1]], h[f[2]], h[f[3]]}, s = q;
+      std::sort(s.begin(), s.end());
+      auto& entry = faces[s];
+      ++entry.first;
+      entry.second = q;
+    }
+  SurfaceMesh m;
+  std::map<int, SurfaceMesh::VertexHandle> handle;
+  const auto vertex = [&](int v) {
+    auto [it, inserted] = handle.try_emplace(v);
+    if (inserted) it->second = m.add_vertex({mesh.points[v].x(), mesh.points[v].y(), mesh.points[v].z()});
+    return it->second;
+  };
+  for (const auto& [key, entry] : faces) {
+    if (entry.first != 1) continue;
+    const auto& q = entry.second;
+    m.add_face(vertex(q[0]), vertex(q[1]), vertex(q[2]));
+    m.add_face(vertex(q[0]), vertex(q[2]), vertex(q[3]));
+  }
+  return m;
+}
+}  // namespace
+
+MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
+                        const std::function<void(const std::string&)>& progress) {
+  MeshResult r;
+  auto clock = std::chrono::steady_clock::now();
+  const auto stage = [&](const std::string& next) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!r.seconds.empty()) r.seconds.back().seconds = std::chrono::duration<double>(now - clock).count();
+    clock = now;
+    if (!next.empty()) {
+      r.seconds.push_back({next, 0});
+      if (progress) progress(next);
+    }
+  };
+
+  stage("surface");
+  const front::PreparedSurface surface = front::prepare_surface(input, options.surface, name);
+  r.warnings = surface.warnings;
+  r.size = surface.size;
+  r.surface_triangles = surface.mesh.n_faces();
+  for (char f : surface.feature_edge) r.surface_features += f;
+  r.input_volume = enclosed_volume(input);
+  r.bounding_diagonal = diagonal(input);
+
+  stage("layers");
+  front::Layers layers = front::plaster_layers(surface, options.layers);
+  r.mesh = std::move(layers.mesh);
+  r.region = layers.hex_layer;
+  r.hexes_per_layer = layers.hexes_per_layer;
+  r.layer_stop_reason = layers.stop_reason;
+
+  if (!options.shell_only) {
+    stage("core");
+    r.core = fill_void(r.mesh, layers.inner, name);
+    r.region.resize(r.mesh.hexes.size(), 0);
+
+    stage("optimise");
+    std::vector<char> fixed(r.mesh.points.size(), 0);
+    std::fill(fixed.begin(), fixed.begin() + layers.surface_nodes, 1);  // surface nodes stay put
+    r.optimisation = optimise(r.mesh, fixed, options.optimise);
+  }
+
+  stage("check");
+  r.check = check_mesh(r.mesh);
+  if (!r.check.ok) throw std::runtime_error(fmt::format("{}: self-check failed: {}", name, r.check.reason));
+  if (!options.shell_only) {
+    r.boundary_distance = front::two_sided_distance(boundary_surface(r.mesh), input, 0.1 * r.size);
+    const double tolerance = std::max(0.005 * r.bounding_diagonal, 0.3 * r.size);
+    if (r.boundary_distance > tolerance)
+      throw std::runtime_error(fmt::format("{}: self-check failed: the mesh boundary is {:.4g} from the input "
+                                           "surface (tolerance {:.4g})",
+                                           name, r.boundary_distance, tolerance));
+  }
+  stage("");
+  return r;
+}
+
+}  // namespace plaster::mesher

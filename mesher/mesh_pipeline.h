@@ -1,0 +1,54 @@
+// The whole mesher: surface → layers → void fill → optimisation → self-check, one call.
+#pragma once
+
+#include "front/layers.h"
+#include "front/prepare_surface.h"
+#include "mesher/core/hex_mesh.h"
+#include "mesher/optimise.h"
+#include "mesher/self_check.h"
+#include "mesher/void_fill.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace plaster::mesher {
+
+struct MeshOptions {
+  front::SurfaceOptions surface;
+  front::LayerOptions layers;
+  OptimiseOptions optimise;
+  bool shell_only = false;  ///< stop after the layers (no core, no optimisation)
+};
+
+struct StageSeconds {
+  std::string stage;
+  double seconds;
+};
+
+/// The mesh and what every stage did.
+struct MeshResult {
+  HexMesh mesh;
+  std::vector<int> region;              ///< per hex: its layer (1 = at the surface), 0 = core
+  std::vector<std::size_t> hexes_per_layer;
+  std::string layer_stop_reason;
+  std::size_t surface_triangles = 0, surface_features = 0;
+  double size = 0;                      ///< the h used
+  VoidFill core;
+  OptimiseResult optimisation;
+  SelfCheck check;
+  double boundary_distance = 0;         ///< two-sided distance, mesh boundary ↔ input surface
+  double input_volume = 0;              ///< volume enclosed by the input surface
+  double bounding_diagonal = 0;         ///< of the input
+  std::vector<StageSeconds> seconds;
+  std::vector<std::string> warnings;
+};
+
+/// Meshes a closed surface. Every stage's failure throws (InputError for defects of the input,
+/// std::runtime_error otherwise); a mesh that fails the self-check, or whose boundary is farther
+/// than max(0.5% of the diagonal, 0.3 h) from the input, throws too — it is never returned.
+/// `progress(stage)` is called as each stage starts.
+MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
+                        const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace plaster::mesher

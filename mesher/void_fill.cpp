@@ -1,0 +1,173 @@
+// TetGen void fill and conformal tet → 4 hex split (see void_fill.h).
+#include "mesher/void_fill.h"
+
+#include <fmt/format.h>
+#include <tetgen.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <vector>
+
+namespace plaster::mesher {
+
+namespace {
+// TetGen's error codes (tetgen.h, terminatetetgen) as messages.
+std::string tetgen_reason(int code) {
+  switch (code) {
+    case 1: return "out of memory";
+    case 2: return "internal error";
+    case 3: return "the front self-intersects";
+    case 4: return "a very small input feature size (front faces nearly touching)";
+    case 5: return "two very close input facets";
+    case 10: return "an input error";
+    default: return fmt::format("error code {}", code);
+  }
+}
+
+using Key2 = std::array<int, 2>;
+using Key3 = std::array<int, 3>;
+Key2 key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+Key3 key(int a, int b, int c) {
+  Key3 k = {a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+}  // namespace
+
+VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& name) {
+  VoidFill out;
+  // Front corner nodes → TetGen point indices.
+  std::vector<int> corner_nodes;
+  std::map<int, int> local;
+  for (const auto& t : inner.corners)
+    for (int v : t)
+      if (local.try_emplace(v, static_cast<int>(corner_nodes.size())).second) corner_nodes.push_back(v);
+
+  // Components of the front, and which are cavities (negative enclosed volume).
+  std::vector<std::size_t> parent(corner_nodes.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& t : inner.corners)
+    for (int k = 1; k < 3; ++k) parent[root(parent, local[t[k]])] = root(parent, local[t[0]]);
+  std::map<std::size_t, double> volume;
+  std::map<std::size_t, std::size_t> largest;  // component → patch of largest area
+  std::map<std::size_t, double> largest_area;
+  double edge_sum = 0;
+  for (std::size_t t = 0; t < inner.corners.size(); ++t) {
+    const auto& c = inner.corners[t];
+    const Vec3 &a = mesh.points[c[0]], &b = mesh.points[c[1]], &d = mesh.points[c[2]];
+    const std::size_t comp = root(parent, local[c[0]]);
+    volume[comp] += a.dot(b.cross(d)) / 6.0;
+    const double area = 0.5 * (b - a).cross(d - a).norm();
+    if (area > largest_area[comp]) largest_area[comp] = area, largest[comp] = t;
+    edge_sum += (b - a).norm() + (d - b).norm() + (a - d).norm();
+  }
+  const double mean_edge = edge_sum / (3.0 * inner.corners.size());
+  std::vector<Vec3> holes;
+  for (const auto& [comp, v] : volume) {
+    if (v > 0) {
+      ++out.voids;
+      continue;
+    }
+    // A cavity shell points into the cavity: step off its largest triangle along its normal.
+    const auto& c = inner.corners[largest[comp]];
+    const Vec3 &a = mesh.points[c[0]], &b = mesh.points[c[1]], &d = mesh.points[c[2]];
+    const Vec3 n = (b - a).cross(d - a).normalized();
+    holes.push_back((a + b + d) / 3.0 + 1e-3 * mean_edge * n);
+  }
+
+  tetgenio in, result;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(corner_nodes.size());
+  in.pointlist = new REAL[3 * corner_nodes.size()];
+  for (std::size_t i = 0; i < corner_nodes.size(); ++i)
+    for (int a = 0; a < 3; ++a) in.pointlist[3 * i + a] = mesh.points[corner_nodes[i]](a);
+  in.numberoffacets = static_cast<int>(inner.corners.size());
+  in.facetlist = new tetgenio::facet[inner.corners.size()];
+  for (std::size_t t = 0; t < inner.corners.size(); ++t) {
+    tetgenio::facet& f = in.facetlist[t];
+    f.numberofpolygons = 1;
+    f.polygonlist = new tetgenio::polygon[1];
+    f.numberofholes = 0;
+    f.holelist = nullptr;
+    f.polygonlist[0].numberofvertices = 3;
+    f.polygonlist[0].vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = local[inner.corners[t][k]];
+  }
+  if (!holes.empty()) {
+    in.numberofholes = static_cast<int>(holes.size());
+    in.holelist = new REAL[3 * holes.size()];
+    for (std::size_t i = 0; i < holes.size(); ++i)
+      for (int a = 0; a < 3; ++a) in.holelist[3 * i + a] = holes[i](a);
+  }
+  // Core tets sized like the front's triangles: a regular tet of edge l has volume l³/(6√2).
+  const double max_volume = std::pow(mean_edge, 3) / (6.0 * std::sqrt(2.0));
+  out.switches = fmt::format("pYQq1.4a{:.6g}", max_volume);
+  std::vector<char> switches(out.switches.begin(), out.switches.end());
+  switches.push_back('\0');
+  try {
+    tetrahedralize(switches.data(), &in, &result);
+  } catch (int code) {
+    throw std::runtime_error(fmt::format("{}: TetGen could not fill the void: {}", name, tetgen_reason(code)));
+  }
+  if (result.numberoftetrahedra <= 0)
+    throw std::runtime_error(fmt::format("{}: TetGen produced no tetrahedra", name));
+  out.tetrahedra = static_cast<std::size_t>(result.numberoftetrahedra);
+
+  // TetGen keeps the input points first (-Y adds none on the boundary); new ones are interior.
+  std::vector<int> node(result.numberofpoints);
+  for (int i = 0; i < result.numberofpoints; ++i) {
+    if (i < in.numberofpoints) {
+      node[i] = corner_nodes[i];
+    } else {
+      node[i] = static_cast<int>(mesh.points.size());
+      mesh.points.emplace_back(result.pointlist[3 * i], result.pointlist[3 * i + 1], result.pointlist[3 * i + 2]);
+    }
+  }
+  // Mid and centre nodes: the front's on its edges and triangles, new ones inside.
+  std::map<Key2, int> mid;
+  std::map<Key3, int> face_centre;
+  for (std::size_t t = 0; t < inner.corners.size(); ++t) {
+    const auto& c = inner.corners[t];
+    for (int k = 0; k < 3; ++k) mid[key(c[k], c[(k + 1) % 3])] = inner.mids[t][k];
+    face_centre[key(c[0], c[1], c[2])] = inner.centres[t];
+  }
+  const auto mid_of = [&](int a, int b) {
+    const auto [it, inserted] = mid.try_emplace(key(a, b), static_cast<int>(mesh.points.size()));
+    if (inserted) mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[b]));
+    return it->second;
+  };
+  const auto centre_of = [&](int a, int b, int c) {
+    const auto [it, inserted] = face_centre.try_emplace(key(a, b, c), static_cast<int>(mesh.points.size()));
+    if (inserted) mesh.points.push_back((mesh.points[a] + mesh.points[b] + mesh.points[c]) / 3.0);
+    return it->second;
+  };
+  for (int t = 0; t < result.numberoftetrahedra; ++t) {
+    std::array<int, 4> v;
+    for (int k = 0; k < 4; ++k) v[k] = node[result.tetrahedronlist[result.numberofcorners * t + k]];
+    const Vec3 &p0 = mesh.points[v[0]], &p1 = mesh.points[v[1]], &p2 = mesh.points[v[2]], &p3 = mesh.points[v[3]];
+    if ((p1 - p0).dot((p2 - p0).cross(p3 - p0)) < 0) std::swap(v[2], v[3]);
+    const int centre = static_cast<int>(mesh.points.size());
+    mesh.points.push_back(0.25 * (mesh.points[v[0]] + mesh.points[v[1]] + mesh.points[v[2]] + mesh.points[v[3]]));
+    // Corner a of the positively oriented (a,b,c,d): bottom face a, m_ab, f_abc, m_ac in face
+    // abc (normal towards d), top face above it towards d. Even permutations keep orientation.
+    static constexpr int kCorners[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+    for (const auto& p : kCorners) {
+      const int a = v[p[0]], b = v[p[1]], c = v[p[2]], d = v[p[3]];
+      mesh.hexes.push_back({a, mid_of(a, b), centre_of(a, b, c), mid_of(a, c), mid_of(a, d),
+                            centre_of(a, b, d), centre, centre_of(a, c, d)});
+      ++out.hexes;
+    }
+  }
+  return out;
+}
+
+}  // namespace plaster::mesher
