@@ -12,9 +12,10 @@
 
 namespace plaster::front {
 
-Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points) {
+Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points, const SurfaceMesh* input) {
   const QuadFront q = split_into_quads(surface.mesh);
   points = q.points;
+  if (input) project_onto(*input, points, surface.mesh.n_vertices(), points.size());
   Front f;
   f.corners = q.patch_corners;
   f.mids = q.patch_mids;
@@ -191,9 +192,10 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
   return inner;
 }
 
-Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options) {
+Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
+                      const SurfaceMesh* input) {
   Layers out;
-  out.inner = make_front(surface, out.mesh.points);
+  out.inner = make_front(surface, out.mesh.points, input);
   out.surface_nodes = out.mesh.points.size();
   const bool automatic = options.max_layers < 0;
   const int limit = automatic ? options.automatic_limit : options.max_layers;

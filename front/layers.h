@@ -39,8 +39,11 @@ struct Layers {
 };
 
 /// Builds the front of a prepared surface: the triangle-split quads with patch structure,
-/// corner nodes numbered like the surface's vertices.
-Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points);
+/// corner nodes numbered like the surface's vertices. With `input`, the mid and centre nodes are
+/// moved onto it (closest point), so the boundary quads follow a curved input more closely than
+/// the flat triangles they split (half the chord error, a quarter of the volume loss).
+Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points,
+                 const SurfaceMesh* input = nullptr);
 
 /// Offsets every front node inward: direction from the angle-weighted normals of the front
 /// sectors around each corner (sectors separated by feature edges; with several sectors d solves
@@ -59,6 +62,8 @@ SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
 /// Advances layers while each new layer is valid and leaves room: all its hexes positive with
 /// min scaled Jacobian ≥ options.min_scaled_jacobian, its front free of self-intersections and
 /// not touching the previous front, and (automatic mode) one more layer would still fit.
-Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options);
+/// `input` as for make_front.
+Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
+                      const SurfaceMesh* input = nullptr);
 
 }  // namespace plaster::front

@@ -14,6 +14,9 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Surface_mesh.h>
 #include <fmt/format.h>
 
@@ -205,6 +208,19 @@ double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spa
   const CgalMesh ma = to_cgal(a), mb = to_cgal(b);
   const auto np = CGAL::parameters::number_of_points_per_distance_unit(1.0 / spacing);
   return PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(ma, mb, np, np);
+}
+
+void project_onto(const SurfaceMesh& triangles, std::vector<Vec3>& points, std::size_t first,
+                  std::size_t last) {
+  const CgalMesh m = to_cgal(triangles);
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<CgalMesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  Tree tree(faces(m).first, faces(m).second, m);
+  tree.accelerate_distance_queries();
+  for (std::size_t i = first; i < last; ++i) {
+    const Point p = tree.closest_point(Point(points[i].x(), points[i].y(), points[i].z()));
+    points[i] = Vec3(p.x(), p.y(), p.z());
+  }
 }
 
 std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle) {

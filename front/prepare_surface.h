@@ -2,6 +2,7 @@
 // sharp features kept (CGAL Polygon Mesh Processing behind a plain interface).
 #pragma once
 
+#include "mesher/core/hex_mesh.h"
 #include "mesher/core/surface_mesh.h"
 
 #include <string>
@@ -46,6 +47,10 @@ bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b);
 /// Symmetric (two-sided) distance between two triangle surfaces, sampled on both (CGAL's
 /// approximate Hausdorff distance with the given sample spacing).
 double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing);
+
+/// Moves points[first, last) to their closest points on a triangle surface (CGAL AABB tree).
+void project_onto(const SurfaceMesh& triangles, std::vector<Vec3>& points, std::size_t first,
+                  std::size_t last);
 
 /// Edges of `mesh` whose dihedral angle exceeds `angle` degrees (1 = sharp), parallel to edges.
 std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle);

@@ -80,7 +80,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   r.bounding_diagonal = diagonal(input);
 
   stage("layers");
-  front::Layers layers = front::plaster_layers(surface, options.layers);
+  front::Layers layers = front::plaster_layers(surface, options.layers, &input);
   r.mesh = std::move(layers.mesh);
   r.region = layers.hex_layer;
   r.hexes_per_layer = layers.hexes_per_layer;

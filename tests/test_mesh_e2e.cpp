@@ -1,0 +1,158 @@
+// End to end: `plaster mesh` on every closed model in models/, re-read and checked here with an
+// independent checker (VTK's reader and Verdict, face sharing counted in this file).
+#include "io/surface_io.h"
+#include "tests/support/run_command.h"
+#include "tests/support/vtk_reference.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+using namespace plaster;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("plaster-e2e-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+// VTK hexahedron faces, written out here rather than taken from plaster's core.
+constexpr int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+struct Independent {
+  std::size_t hexes = 0, non_positive = 0, overshared_faces = 0, boundary_faces = 0,
+              open_boundary_edges = 0;
+  double min_sj = 1, mean_sj = 0, volume = 0;
+};
+
+Independent check_file(const std::string& path) {
+  const test::VtkGrid grid = test::vtk_read_grid(path);
+  Independent r;
+  EXPECT_EQ(grid.other_cells, 0u) << "not all-hex";
+  const HexMesh& m = grid.mesh;
+  r.hexes = m.hexes.size();
+  std::map<std::array<int, 4>, int> faces;
+  std::map<std::array<int, 4>, std::array<int, 4>> oriented;
+  for (std::size_t c = 0; c < m.hexes.size(); ++c) {
+    const HexPoints x = hex_points(m, c);
+    const double sj = test::vtk_hex_scaled_jacobian(x);
+    r.min_sj = std::min(r.min_sj, sj);
+    r.mean_sj += sj;
+    r.non_positive += !(sj > 0);
+    for (const auto& f : kFaces) {
+      std::array<int, 4> q = {m.hexes[c][f[0]], m.hexes[c][f[1]], m.hexes[c][f[2]], m.hexes[c][f[3]]}, s = q;
+      std::sort(s.begin(), s.end());
+      ++faces[s];
+      oriented[s] = q;
+    }
+  }
+  r.mean_sj /= r.hexes;
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& [key, count] : faces) {
+    r.overshared_faces += count > 2;
+    if (count != 1) continue;
+    ++r.boundary_faces;
+    const auto& q = oriented[key];
+    // Divergence theorem on the boundary quads: the flux through a bilinear quad is exactly the
+    // mean of its two diagonal triangulations.
+    const auto p = [&](int i) { return m.points[q[i]]; };
+    const auto tri = [&](int a, int b, int c) { return p(a).dot(p(b).cross(p(c))) / 6.0; };
+    r.volume += 0.5 * (tri(0, 1, 2) + tri(0, 2, 3) + tri(0, 1, 3) + tri(1, 2, 3));
+    for (int i = 0; i < 4; ++i) ++edges[{std::min(q[i], q[(i + 1) % 4]), std::max(q[i], q[(i + 1) % 4])}];
+  }
+  for (const auto& [e, count] : edges) r.open_boundary_edges += count != 2;
+  return r;
+}
+
+double surface_volume(const SurfaceMesh& s) {
+  double v = 0;
+  for (auto f : s.faces()) {
+    std::vector<OpenMesh::Vec3d> p;
+    for (auto u : s.fv_range(f)) p.push_back(s.point(u));
+    for (std::size_t k = 1; k + 1 < p.size(); ++k) v += OpenMesh::dot(p[0], OpenMesh::cross(p[k], p[k + 1])) / 6.0;
+  }
+  return v;
+}
+
+struct Model {
+  std::string file;
+  double size;
+};
+class MeshModels : public ::testing::TestWithParam<Model> {};
+
+std::string fmt_command(const Model& c, const fs::path& out, const fs::path& report) {
+  return test::bin("plaster") + " mesh " + test::source(c.file) + " -o " + out.string() + " --size " +
+         std::to_string(c.size) + " --report " + report.string() + " -q";
+}
+}  // namespace
+
+TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
+  const Model& c = GetParam();
+  const std::string name = fs::path(c.file).stem().string();
+  const fs::path out = scratch(name + ".vtu"), report = scratch(name + ".json");
+  const auto r = test::run_command(fmt_command(c, out, report));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Independent ind = check_file(out);
+  EXPECT_GT(ind.hexes, 100u);
+  EXPECT_EQ(ind.non_positive, 0u);
+  EXPECT_EQ(ind.overshared_faces, 0u);
+  EXPECT_EQ(ind.open_boundary_edges, 0u);
+  // The hexes fill what their boundary encloses (no overlaps, no gaps) ...
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_NEAR(j["volume"].get<double>(), ind.volume, 1e-9 * std::abs(ind.volume));
+  // ... and that is the input's volume.
+  const double input_volume = surface_volume(io::read_surface(test::source(c.file)));
+  EXPECT_NEAR(ind.volume, input_volume, 0.01 * input_volume);
+  // Quality floor of this version (see README for the measured values).
+  EXPECT_GT(ind.min_sj, 0.05);
+  EXPECT_GT(ind.mean_sj, 0.45);
+  EXPECT_NEAR(j["min_scaled_jacobian"].get<double>(), ind.min_sj, 1e-9);
+  EXPECT_TRUE(j["check"]["ok"].get<bool>());
+  EXPECT_LE(j["check"]["boundary_distance_over_diagonal"].get<double>(), 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, MeshModels,
+                         ::testing::Values(Model{"models/sphere.stl", 1.2}, Model{"models/cube.stl", 1.5},
+                                           Model{"models/torus.stl", 1.0}, Model{"models/lbracket.stl", 2.0},
+                                           Model{"models/plate.stl", 1.5}, Model{"models/cad_cylinder.stl", 1.5},
+                                           Model{"models/bracket_cad.stl", 2.0}, Model{"models/cube.off", 1.5},
+                                           Model{"models/cube_quads.off", 1.5}, Model{"models/torus.off", 1.0}),
+                         [](const auto& info) {
+                           std::string n = fs::path(info.param.file).filename().string();
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+TEST(MeshCommand, BadInputExitsTwoAndWritesNothing) {
+  for (const char* bad : {"open.off", "nonmanifold_vertex.off", "garbage.stl"}) {
+    const fs::path out = scratch("never.vtu");
+    const auto r = test::run_command(test::bin("plaster") + " mesh " +
+                                     test::source(std::string("tests/data/bad/") + bad) + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(MeshCommand, ShellOnlyWritesTheLayers) {
+  const fs::path out = scratch("shell.vtu"), report = scratch("shell.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
+                                   " -o " + out.string() + " --size 1.2 --layers 3 --shell-only --report " +
+                                   report.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_EQ(j["front"]["layers"].get<int>(), 3);
+  const Independent ind = check_file(out);
+  EXPECT_EQ(ind.non_positive, 0u);
+  EXPECT_EQ(ind.overshared_faces, 0u);
+  EXPECT_EQ(ind.hexes, 3 * j["front"]["hexes_per_layer"][0].get<std::size_t>());
+  // A shell: outer and inner boundary, so its enclosed volume is the layers' volume.
+  EXPECT_NEAR(j["volume"].get<double>(), ind.volume, 1e-9 * ind.volume);
+}
