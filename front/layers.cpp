@@ -50,6 +50,7 @@ struct CornerFans {
   std::vector<std::vector<int>> sector;                     // per node, per incidence: sector id
   std::vector<int> sectors;                                 // per node: number of sectors
   std::vector<std::vector<int>> neighbours;                 // per node: adjacent corner nodes
+  std::vector<std::vector<int>> feature_neighbours;         // per node: adjacent along features
 };
 
 std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
@@ -67,11 +68,13 @@ CornerFans corner_fans(const Front& f) {
         c.nodes.push_back(v);
         c.incidences.emplace_back();
         c.neighbours.emplace_back();
+        c.feature_neighbours.emplace_back();
       }
       c.incidences[it->second].emplace_back(static_cast<int>(t), k);
-      for (int j : {f.corners[t][(k + 1) % 3], f.corners[t][(k + 2) % 3]}) {
-        auto& nb = c.neighbours[it->second];
-        if (std::find(nb.begin(), nb.end(), j) == nb.end()) nb.push_back(j);
+      for (int e : {k, (k + 2) % 3}) {  // the patch's two edges at this corner
+        const int j = f.corners[t][e == k ? (k + 1) % 3 : (k + 2) % 3];
+        for (auto* list : {&c.neighbours[it->second], f.feature[t][e] ? &c.feature_neighbours[it->second] : nullptr})
+          if (list && std::find(list->begin(), list->end(), j) == list->end()) list->push_back(j);
       }
     }
   c.sector.resize(c.nodes.size());
@@ -151,16 +154,25 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
   }
   std::vector<Vec3> moved(n);
   for (std::size_t i = 0; i < n; ++i) moved[i] = points[fans.nodes[i]] - thickness[i] * direction[i];
-  // Tangential relaxation of the new layer: non-feature nodes drift towards their neighbours'
-  // centroid within the tangent plane, which keeps the layer's quads even as the front shrinks.
+  // Tangential relaxation of the new layer, which spreads the shrinking of faces next to sharp
+  // edges over the whole face instead of crushing the first row: non-feature nodes drift
+  // towards their neighbours' centroid within the tangent plane, and nodes inside a feature curve
+  // (two feature neighbours) along the curve, towards the middle of their feature neighbours.
+  // Feature corners stay.
   for (int step = 0; step < options.relaxation_steps; ++step) {
     std::vector<Vec3> next = moved;
     for (std::size_t i = 0; i < n; ++i) {
-      if (fans.sectors[i] > 1) continue;
-      Vec3 c = Vec3::Zero();
-      for (int j : fans.neighbours[i]) c += moved[fans.index.at(j)];
-      const Vec3 delta = c / fans.neighbours[i].size() - moved[i];
-      next[i] = moved[i] + 0.5 * (delta - delta.dot(normal[i]) * normal[i]);
+      if (fans.sectors[i] == 1) {
+        Vec3 c = Vec3::Zero();
+        for (int j : fans.neighbours[i]) c += moved[fans.index.at(j)];
+        const Vec3 delta = c / fans.neighbours[i].size() - moved[i];
+        next[i] = moved[i] + 0.5 * (delta - delta.dot(normal[i]) * normal[i]);
+      } else if (fans.feature_neighbours[i].size() == 2) {
+        const Vec3& a = moved[fans.index.at(fans.feature_neighbours[i][0])];
+        const Vec3& b = moved[fans.index.at(fans.feature_neighbours[i][1])];
+        const Vec3 along = (b - a).normalized();
+        next[i] = moved[i] + 0.5 * (0.5 * (a + b) - moved[i]).dot(along) * along;
+      }
     }
     moved = std::move(next);
   }
@@ -206,17 +218,18 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     std::vector<Hex> hexes;
     Front front;
   };
+  // `probe`: only ask whether the fronts would collide (room for the core), not about quality.
   const auto try_layer = [&](const std::vector<Vec3>& points, const std::vector<Hex>& hexes,
-                             const Front& from, std::string& reason) -> std::optional<Candidate> {
+                             const Front& from, std::string& reason, bool probe) -> std::optional<Candidate> {
     Candidate c{points, hexes, {}};
     c.front = advance_layer(from, c.points, c.hexes, options);
     const HexMesh layer{c.points, {c.hexes.begin() + hexes.size(), c.hexes.end()}};
     const QualitySummary q = summarize_quality(layer);
-    if (q.inverted) {
+    if (!probe && q.inverted) {
       reason = std::to_string(q.inverted) + " hexes of the layer would be inverted";
       return std::nullopt;
     }
-    if (q.min_scaled_jacobian < options.min_scaled_jacobian) {
+    if (!probe && q.min_scaled_jacobian < options.min_scaled_jacobian) {
       reason = "a hex of the layer would have scaled Jacobian below " +
                std::to_string(options.min_scaled_jacobian);
       return std::nullopt;
@@ -235,17 +248,16 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
 
   std::string reason;
   std::optional<Candidate> next =
-      limit > 0 ? try_layer(out.mesh.points, out.mesh.hexes, out.inner, reason) : std::nullopt;
+      limit > 0 ? try_layer(out.mesh.points, out.mesh.hexes, out.inner, reason, false) : std::nullopt;
   if (limit <= 0) reason = "no layers requested";
   for (int layer = 1; next && layer <= limit; ++layer) {
-    // Automatic mode keeps room for the core: the layer after this one must fit too. The probe is
-    // the next iteration's candidate.
-    std::optional<Candidate> after;
-    if (layer < limit || automatic) after = try_layer(next->points, next->hexes, next->front, reason);
-    if (automatic && !after) {
-      reason = "no room for another layer after layer " + std::to_string(layer - 1) + ": " + reason;
+    // Automatic mode keeps room for the core: a further layer must not make the fronts collide.
+    if (automatic && !try_layer(next->points, next->hexes, next->front, reason, true)) {
+      reason = "no room for the core after one more layer: " + reason;
       break;
     }
+    std::optional<Candidate> after;
+    if (layer < limit) after = try_layer(next->points, next->hexes, next->front, reason, false);
     out.hexes_per_layer.push_back(next->hexes.size() - out.mesh.hexes.size());
     out.hex_layer.resize(next->hexes.size(), layer);
     out.mesh.points = std::move(next->points);

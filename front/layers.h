@@ -24,7 +24,9 @@ struct LayerOptions {
   int max_layers = -1;           ///< −1: automatic (until a stop condition), else at most this many
   int automatic_limit = 8;       ///< cap of the automatic mode
   double thickness_ratio = 0.4;  ///< layer thickness / local front edge length
-  double min_scaled_jacobian = 0.3;  ///< a layer with a worse hex is not added (front stops)
+  /// A layer with a worse hex is not added (the front stops). 0.2 lets layers form along sharp
+  /// features, where they are still better than the tet-split core that would replace them.
+  double min_scaled_jacobian = 0.1;
   int relaxation_steps = 2;      ///< tangential relaxation sweeps of each new layer
 };
 
@@ -61,7 +63,8 @@ SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
 
 /// Advances layers while each new layer is valid and leaves room: all its hexes positive with
 /// min scaled Jacobian ≥ options.min_scaled_jacobian, its front free of self-intersections and
-/// not touching the previous front, and (automatic mode) one more layer would still fit.
+/// not touching the previous front, and (automatic mode) one more layer would not make the
+/// fronts collide, so the core keeps at least a layer's thickness.
 /// `input` as for make_front.
 Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
                       const SurfaceMesh* input = nullptr);

@@ -8,7 +8,8 @@
 namespace plaster::mesher {
 
 struct OptimiseOptions {
-  int sweeps = 6;  ///< Gauss–Seidel passes over the free nodes
+  int smoothing_sweeps = 4;     ///< Gauss–Seidel passes of smart Laplacian smoothing
+  int condition_sweeps = 8;     ///< passes of per-node condition-number descent
 };
 
 struct OptimiseResult {
@@ -17,10 +18,12 @@ struct OptimiseResult {
   std::size_t moves = 0;  ///< accepted node moves over all sweeps
 };
 
-/// Moves each node with fixed[node] == 0 towards the centroid of its hex-edge neighbours (steps
-/// 1, ½, ¼ of the way) and keeps a step only if the mean corner condition number of the hexes
-/// around the node drops and their minimum scaled Jacobian does not: the mesh's minimum scaled
-/// Jacobian can only rise, and no corner can invert.
+/// Improves the positions of the nodes with fixed[node] == 0 in two phases: smart Laplacian
+/// smoothing (towards the centroid of the hex-edge neighbours, steps 1, ½, ¼), then per-node
+/// descent of Σ κ² over the corners the node takes part in (analytic gradient, backtracking).
+/// A move is kept only if that local objective drops and the minimum scaled Jacobian of the
+/// hexes around the node does not: the mesh's minimum scaled Jacobian can only rise, and no
+/// corner can invert (κ² is a barrier at det A → 0).
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const OptimiseOptions& options = {});
 
 }  // namespace plaster::mesher

@@ -109,7 +109,7 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
       for (int a = 0; a < 3; ++a) in.holelist[3 * i + a] = holes[i](a);
   }
   // Core tets sized like the front's triangles: a regular tet of edge l has volume l³/(6√2).
-  const double max_volume = std::pow(mean_edge, 3) / (6.0 * std::sqrt(2.0));
+  const double max_volume = std::pow(2.0 * mean_edge, 3) / (6.0 * std::sqrt(2.0));
   out.switches = fmt::format("pYQq1.4a{:.6g}", max_volume);
   std::vector<char> switches(out.switches.begin(), out.switches.end());
   switches.push_back('\0');
