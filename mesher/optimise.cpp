@@ -1,4 +1,4 @@
-// Smart smoothing of hex meshes (see optimise.h).
+// Smart smoothing and condition-number descent of hex meshes (see optimise.h).
 #include "mesher/optimise.h"
 
 #include "mesher/core/hex_element.h"
@@ -15,31 +15,17 @@ namespace {
 constexpr int kHexEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
 
+// Quality of the corners that move with node v (v is the corner or one of its 3 edge
+// neighbours, in every hex around v): their minimum scaled Jacobian, Σκ and Σκ², and with
+// `gradient` ∂Σκ²/∂x_v, from ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for A = [x_j−x_i, x_k−x_i, x_l−x_i].
+// An inverted corner gives infinite sums.
 struct Local {
-  double min_sj, mean_kappa;
+  double min_sj = std::numeric_limits<double>::infinity();
+  double kappa = 0, kappa2 = 0;
 };
 
-// Quality of the hexes around a node: min scaled Jacobian and mean corner κ (+∞ if inverted).
-Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes) {
-  Local q{std::numeric_limits<double>::infinity(), 0};
-  for (int c : hexes) {
-    const HexPoints x = hex_points(mesh, c);
-    for (int k = 0; k < 8; ++k) {
-      const Mat3 a = corner_jacobian(x, k);
-      q.min_sj = std::min(q.min_sj, corner_scaled_jacobian(a));
-      q.mean_kappa += corner_condition_number(a);
-    }
-  }
-  q.mean_kappa /= 8.0 * hexes.size();
-  return q;
-}
-}  // namespace
-
-namespace {
-// For node v: Σ κ² over the corners of its hexes whose Jacobian involves v, and its gradient.
-// With A = [x_j − x_i, x_k − x_i, x_l − x_i]: ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ.
-double condition_objective(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient) {
-  double f = 0;
+Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr) {
+  Local q;
   if (gradient) gradient->setZero();
   for (int c : hexes) {
     const Hex& h = mesh.hexes[c];
@@ -50,18 +36,22 @@ double condition_objective(const HexMesh& mesh, const std::vector<int>& hexes, i
       if (column == -2) continue;  // this corner does not move with v
       Mat3 A;
       for (int j = 0; j < 3; ++j) A.col(j) = mesh.points[h[nb[j]]] - mesh.points[h[k]];
-      const double det = A.determinant();
-      if (!(det > 0)) return std::numeric_limits<double>::infinity();
+      q.min_sj = std::min(q.min_sj, corner_scaled_jacobian(A));
+      if (!(A.determinant() > 0)) {
+        q.kappa = q.kappa2 = std::numeric_limits<double>::infinity();
+        return q;
+      }
       const Mat3 inv = A.inverse();
       const double a2 = A.squaredNorm(), i2 = inv.squaredNorm();
-      f += a2 * i2;
+      q.kappa += std::sqrt(a2 * i2);
+      q.kappa2 += a2 * i2;
       if (!gradient) continue;
       const Mat3 dA = 2.0 * i2 * A - 2.0 * a2 * inv.transpose() * inv * inv.transpose();
       if (column >= 0) *gradient += dA.col(column);
       else *gradient -= dA.rowwise().sum();
     }
   }
-  return f;
+  return q;
 }
 }  // namespace
 
@@ -84,65 +74,67 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     std::sort(n.begin(), n.end());
     n.erase(std::unique(n.begin(), n.end()), n.end());
   }
-  for (int sweep = 0; sweep < options.smoothing_sweeps; ++sweep) {
-    std::size_t moved = 0;
-    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-      if (fixed[v] || hexes_of[v].empty()) continue;
-      const Local old = local_quality(mesh, hexes_of[v]);
-      Vec3 centroid = Vec3::Zero();
-      for (int n : neighbours[v]) centroid += mesh.points[n];
-      centroid /= static_cast<double>(neighbours[v].size());
-      const Vec3 start = mesh.points[v];
-      bool accepted = false;
-      for (double step : {1.0, 0.5, 0.25}) {
-        mesh.points[v] = start + step * (centroid - start);
-        const Local q = local_quality(mesh, hexes_of[v]);
-        if (q.min_sj >= old.min_sj && q.mean_kappa < old.mean_kappa) {
-          accepted = true;
-          break;
-        }
-      }
-      if (accepted) {
+  // Only nodes of hexes worth improving are visited at first (good layer hexes have SJ ≈ 0.8);
+  // a node that moves re-activates its neighbours, one that cannot move rests.
+  const auto initial_active = [&] {
+    std::vector<char> active(mesh.points.size(), 0);
+    for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+      if (hex_scaled_jacobian(hex_points(mesh, c)) < 0.7)
+        for (int v : mesh.hexes[c]) active[v] = !fixed[v];
+    return active;
+  };
+  const auto run_sweeps = [&](int sweeps, const auto& try_move) {
+    std::vector<char> active = initial_active();
+    for (int sweep = 0; sweep < sweeps; ++sweep) {
+      std::vector<char> next(mesh.points.size(), 0);
+      std::size_t moved = 0;
+      for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+        if (!active[v] || hexes_of[v].empty() || !try_move(static_cast<int>(v))) continue;
         ++moved;
-      } else {
-        mesh.points[v] = start;
+        next[v] = 1;
+        for (int n : neighbours[v]) next[n] = !fixed[n];
       }
+      r.moves += moved;
+      if (moved == 0) break;
+      active = std::move(next);
     }
-    r.moves += moved;
-    if (moved == 0) break;
-  }
-  for (int sweep = 0; sweep < options.condition_sweeps; ++sweep) {
-    std::size_t moved = 0;
-    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-      if (fixed[v] || hexes_of[v].empty()) continue;
-      const int node = static_cast<int>(v);
-      Vec3 g;
-      const double f0 = condition_objective(mesh, hexes_of[v], node, &g);
-      if (!std::isfinite(f0) || g.squaredNorm() == 0) continue;
-      const double min_sj = local_quality(mesh, hexes_of[v]).min_sj;
-      double edge = 0;
-      for (int n : neighbours[v]) edge += (mesh.points[n] - mesh.points[v]).norm();
-      edge /= static_cast<double>(neighbours[v].size());
-      const Vec3 start = mesh.points[v];
-      const Vec3 direction = -g.normalized();
-      bool accepted = false;
-      for (double step = 0.1 * edge; step > 1e-4 * edge; step *= 0.5) {
-        mesh.points[v] = start + step * direction;
-        const double f = condition_objective(mesh, hexes_of[v], node, nullptr);
-        if (f < f0 && local_quality(mesh, hexes_of[v]).min_sj >= min_sj) {
-          accepted = true;
-          break;
-        }
-      }
-      if (accepted) {
-        ++moved;
-      } else {
-        mesh.points[v] = start;
-      }
+  };
+
+  // Phase 1: smart Laplacian smoothing towards the hex-edge neighbours' centroid.
+  run_sweeps(options.smoothing_sweeps, [&](int v) {
+    const Local old = local_quality(mesh, hexes_of[v], v);
+    Vec3 centroid = Vec3::Zero();
+    for (int n : neighbours[v]) centroid += mesh.points[n];
+    centroid /= static_cast<double>(neighbours[v].size());
+    const Vec3 start = mesh.points[v];
+    for (double step : {1.0, 0.5, 0.25}) {
+      mesh.points[v] = start + step * (centroid - start);
+      const Local q = local_quality(mesh, hexes_of[v], v);
+      if (q.min_sj >= old.min_sj && q.kappa < old.kappa) return true;
     }
-    r.moves += moved;
-    if (moved == 0) break;
-  }
+    mesh.points[v] = start;
+    return false;
+  });
+  // Phase 2: descent of Σκ² at each node; first step 10% of the local edge length, halved 4 times.
+  run_sweeps(options.condition_sweeps, [&](int v) {
+    Vec3 g;
+    const Local old = local_quality(mesh, hexes_of[v], v, &g);
+    if (!std::isfinite(old.kappa2) || g.squaredNorm() == 0) return false;
+    double edge = 0;
+    for (int n : neighbours[v]) edge += (mesh.points[n] - mesh.points[v]).norm();
+    edge /= static_cast<double>(neighbours[v].size());
+    const Vec3 start = mesh.points[v];
+    const Vec3 direction = -g.normalized();
+    double step = 0.1 * edge;
+    for (int k = 0; k < 5; ++k, step *= 0.5) {
+      mesh.points[v] = start + step * direction;
+      const Local q = local_quality(mesh, hexes_of[v], v);
+      if (q.kappa2 < old.kappa2 && q.min_sj >= old.min_sj) return true;
+    }
+    mesh.points[v] = start;
+    return false;
+  });
+
   const QualitySummary after = summarize_quality(mesh);
   r.min_scaled_jacobian_after = after.min_scaled_jacobian;
   r.mean_condition_after = after.mean_corner_condition;
