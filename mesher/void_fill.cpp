@@ -108,9 +108,13 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
     for (std::size_t i = 0; i < holes.size(); ++i)
       for (int a = 0; a < 3; ++a) in.holelist[3 * i + a] = holes[i](a);
   }
-  // Core tets sized like the front's triangles: a regular tet of edge l has volume l³/(6√2).
+  // Volume bound: a regular tet of twice the front's edge length, l³/(6√2) with l = 2 ē (tets
+  // at the front stay front-sized; the interior coarsens, which raises the share of good layer
+  // hexes). Quality: radius-edge 1.3 and dihedral ≥ 15°, then TetGen's optimisation (O7/7):
+  // slivers make the worst split hexes; q1.3/15 lifted the minimum scaled Jacobian of a
+  // bracket's core from 0.15 to 0.24. (q1.1/20 did not terminate on it.)
   const double max_volume = std::pow(2.0 * mean_edge, 3) / (6.0 * std::sqrt(2.0));
-  out.switches = fmt::format("pYQq1.4a{:.6g}", max_volume);
+  out.switches = fmt::format("pYQq1.3/15O7/7a{:.6g}", max_volume);
   std::vector<char> switches(out.switches.begin(), out.switches.end());
   switches.push_back('\0');
   try {
