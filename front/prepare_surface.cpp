@@ -86,14 +86,6 @@ SurfaceMesh to_openmesh(CgalMesh& m) {
 
 std::string at(const Point& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
 
-double median_edge_length(const CgalMesh& m) {
-  std::vector<double> lengths;
-  lengths.reserve(m.number_of_edges());
-  for (CEdge e : m.edges()) lengths.push_back(std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1)))));
-  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-  return lengths[lengths.size() / 2];
-}
-
 void refuse_self_intersections(const CgalMesh& m, const std::string& name) {
   if (!PMP::does_self_intersect(m)) return;
   std::vector<std::pair<CFace, CFace>> pairs;
@@ -140,7 +132,7 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
     out.warnings.push_back(fmt::format("{}: {} of {} components were inside-out and were flipped",
                                        name, out.flipped_components, out.components));
 
-  out.size = options.size > 0 ? options.size : median_edge_length(m);
+  out.size = options.size > 0 ? options.size : median_edge_length(input);
   auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;
   PMP::detect_sharp_edges(m, options.feature_angle, feature);
   if (options.remesh) {
@@ -189,6 +181,14 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
   out.mesh = to_openmesh(m);
   out.feature_edge = edge_flags(m, feature, out.mesh);
   return out;
+}
+
+double median_edge_length(const SurfaceMesh& mesh) {
+  std::vector<double> lengths;
+  lengths.reserve(mesh.n_edges());
+  for (auto e : mesh.edges()) lengths.push_back(mesh.calc_edge_length(e));
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
 }
 
 std::size_t count_self_intersections(const SurfaceMesh& triangles) {

@@ -11,7 +11,7 @@
 namespace plaster::front {
 
 struct SurfaceOptions {
-  double size = 0;            ///< target edge length h; 0 = the input's median edge length
+  double size = 0;            ///< target edge length h; 0 = median_edge_length(input)
   double feature_angle = 40;  ///< dihedral angle (degrees) above which an edge is a sharp feature
   int iterations = 10;        ///< isotropic remeshing iterations
   bool remesh = true;         ///< false: keep the input triangles (still checked and oriented)
@@ -26,6 +26,9 @@ struct PreparedSurface {
   std::size_t flipped_components = 0;  ///< components whose orientation was reversed
   std::vector<std::string> warnings;
 };
+
+/// The median length of the surface's edges (the default h).
+double median_edge_length(const SurfaceMesh& mesh);
 
 /// Triangulates polygons, refuses self-intersections (exact predicates; InputError with the
 /// number of intersecting face pairs and a location), orients every component so the surface

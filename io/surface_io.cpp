@@ -16,6 +16,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <numeric>
 #include <set>
@@ -52,6 +53,19 @@ bool read_soup(const std::filesystem::path& path, std::vector<Point>& points,
   } catch (const std::exception&) {
     return false;  // some readers throw on malformed input (e.g. bad_alloc on absurd counts)
   }
+}
+
+// Whether a text file holds a "nan" or "inf" token: the readers only say they failed.
+bool has_non_finite_token(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string token;
+  while (in >> token) {
+    std::transform(token.begin(), token.end(), token.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if (!token.empty() && (token[0] == '-' || token[0] == '+')) token.erase(0, 1);
+    if (token == "nan" || token == "inf" || token == "infinity") return true;
+  }
+  return false;
 }
 
 std::string at(const Point& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
@@ -149,9 +163,12 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
 
   std::vector<Point> points;
   std::vector<Polygon> polygons;
-  if (!read_soup(path, points, polygons))
+  if (!read_soup(path, points, polygons)) {
+    if (has_non_finite_token(path))
+      throw InputError(fmt::format("{}: a coordinate is not a finite number (NaN or infinity)", file));
     throw InputError(fmt::format("{}: cannot parse as {} surface", file,
                                  lower_extension(path).substr(1)));
+  }
   if (polygons.empty())
     throw InputError(fmt::format("{}: no faces could be read (none in the file, or malformed {} data)",
                                  file, lower_extension(path).substr(1)));

@@ -5,7 +5,10 @@
 
 #include <fmt/format.h>
 
+#include "mesher/core/error.h"
+
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -70,6 +73,14 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     }
   };
 
+  const double size = options.surface.size > 0 ? options.surface.size : front::median_edge_length(input);
+  // Upper-end estimate: the whole volume in tets of edge h (l³/(6√2) each), 4 hexes per tet.
+  const double estimate = 4.0 * std::abs(enclosed_volume(input)) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
+  if (estimate > static_cast<double>(options.max_hexes))
+    throw InputError(fmt::format("{}: at size {:.4g} the mesh would have about {:.3g} hexes, more than the "
+                                 "limit of {} (--max-hexes); use a larger --size",
+                                 name, size, estimate, options.max_hexes));
+
   stage("surface");
   const front::PreparedSurface surface = front::prepare_surface(input, options.surface, name);
   r.warnings = surface.warnings;
@@ -90,6 +101,9 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     stage("core");
     r.core = fill_void(r.mesh, layers.inner, name);
     r.region.resize(r.mesh.hexes.size(), 0);
+    if (r.mesh.hexes.size() > options.max_hexes)
+      throw InputError(fmt::format("{}: the mesh has {} hexes, more than the limit of {} (--max-hexes); "
+                                   "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
 
     stage("optimise");
     std::vector<char> fixed(r.mesh.points.size(), 0);

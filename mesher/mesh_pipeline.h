@@ -19,6 +19,9 @@ struct MeshOptions {
   front::LayerOptions layers;
   OptimiseOptions optimise;
   bool shell_only = false;  ///< stop after the layers (no core, no optimisation)
+  /// Refuse (InputError) when the mesh would exceed this many hexes: estimated right after the
+  /// surface stage from the enclosed volume and h, and checked again after the core.
+  std::size_t max_hexes = 20'000'000;
 };
 
 struct StageSeconds {

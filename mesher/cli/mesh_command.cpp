@@ -17,6 +17,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <sys/resource.h>
 #include <unistd.h>
 
 namespace plaster::cli {
@@ -61,6 +62,9 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
                 {"volume_error", r.input_volume != 0 ? (r.check.volume - r.input_volume) / r.input_volume : 0.0}};
   j["seconds"] = seconds;
   j["hexes_per_second"] = total_seconds > 0 ? q.hexes / total_seconds : 0.0;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  j["peak_memory_mb"] = usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
   j["warnings"] = r.warnings;
   return j;
 }
@@ -90,6 +94,9 @@ Action add_mesh_command(CLI::App& app) {
                   "would be poor, or no room is left for the core)")
       ->check(CLI::Range(0, 100));
   sub->add_flag("--shell-only", o->mesh.shell_only, "write only the layers (no core)");
+  sub->add_option("--max-hexes", o->mesh.max_hexes,
+                  "refuse inputs whose mesh would exceed this many hexes (default 20000000)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--report", o->report, "write a JSON report (quality, regions, seconds per stage)");
   sub->add_flag("-q,--quiet", o->quiet, "no progress or summary on stderr");
   return [o] {

@@ -37,3 +37,22 @@ with open("wrong_counts.off", "w") as f:
     f.write("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n3 0 2 1\n")
 with open("huge_count.off", "w") as f:
     f.write("OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+with open("empty.stl", "w") as f:
+    pass
+with open("nofaces.off", "w") as f:
+    f.write("OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+with open("nan.off", "w") as f:
+    f.write("OFF\n4 4 0\n0 0 0\nnan 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+# Binary STL whose header promises 100 triangles but holds one.
+import struct
+with open("truncated.stl", "wb") as f:
+    f.write(b"binary stl, truncated".ljust(80, b" "))
+    f.write(struct.pack("<I", 100))
+    f.write(struct.pack("<12fH", 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0))
+# Far from unit scale: the mesher must be scale-free.
+off("tet_1e12.off", [tuple(1e12 * c for c in p) for p in tet_points], tet)
+off("tet_1e-12.off", [tuple(1e-12 * c for c in p) for p in tet_points], tet)
+# Two overlapping octahedra as one file: a self-intersecting surface.
+octa = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
+octa_faces = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)]
+off("overlapping.off", octa + [(x + 0.8, y, z) for x, y, z in octa], octa_faces + shifted(octa_faces, 6))

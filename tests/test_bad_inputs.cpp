@@ -1,0 +1,97 @@
+// The bad-input corpus (tests/data/bad, see make_bad.py) through every command that reads a
+// surface: a clear message and exit 2, or success where the defect is repairable and documented,
+// never a crash or hang (each run under a time limit), never an output file on failure.
+#include "tests/support/run_command.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace plaster;
+namespace fs = std::filesystem;
+
+namespace {
+struct BadCase {
+  std::string file;
+  int exit_code;        // 0: repaired and meshed
+  std::string message;  // expected in stderr when exit_code != 0
+};
+
+class BadInputs : public ::testing::TestWithParam<BadCase> {};
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("plaster-bad-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+}  // namespace
+
+TEST_P(BadInputs, MeshAndSurfaceRefuseOrRepair) {
+  const BadCase& c = GetParam();
+  const std::string input = test::source("tests/data/bad/" + c.file);
+  for (const std::string command : {"mesh", "surface"}) {
+    const fs::path out = scratch(command == "mesh" ? "out.vtu" : "out.off");
+    fs::remove(out);
+    // `timeout` turns a hang into exit code 124, a crash shows as a signal (−1 here).
+    const auto r = test::run_command("timeout 60 " + test::bin("plaster") + " " + command + " " + input +
+                                     " -o " + out.string());
+    EXPECT_EQ(r.exit_code, c.exit_code) << command << " " << c.file << ": " << r.err;
+    if (c.exit_code == 0) {
+      EXPECT_TRUE(fs::exists(out)) << command << " " << c.file;
+    } else {
+      EXPECT_NE(r.err.find(c.file), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+      EXPECT_FALSE(fs::exists(out)) << command << " " << c.file;
+    }
+  }
+  // `plaster quality` wants a hex mesh: a surface file is refused by its extension.
+  const auto q = test::run_command("timeout 60 " + test::bin("plaster") + " quality " + input);
+  EXPECT_EQ(q.exit_code, 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, BadInputs,
+    ::testing::Values(BadCase{"empty.stl", 2, "empty file"},
+                      BadCase{"nofaces.off", 2, "no faces"},
+                      BadCase{"truncated.stl", 2, "cannot parse as stl"},
+                      BadCase{"garbage.stl", 2, "no faces could be read"},
+                      BadCase{"wrong_counts.off", 2, "cannot parse as off"},
+                      BadCase{"huge_count.off", 2, "cannot parse as off"},
+                      BadCase{"nan.off", 2, "not a finite number"},
+                      BadCase{"open.off", 2, "not closed: 3 boundary edges in 1 holes"},
+                      BadCase{"nonmanifold_edge.off", 2, "edges shared by more than two faces"},
+                      BadCase{"nonmanifold_vertex.off", 2, "vertices where separate sheets touch"},
+                      BadCase{"misoriented.off", 2, "inconsistent orientation"},
+                      BadCase{"overlapping.off", 2, "self-intersecting"},
+                      BadCase{"inside_out.off", 0, ""},
+                      BadCase{"duplicate_vertices.off", 0, ""},
+                      BadCase{"degenerate_face.off", 0, ""},
+                      BadCase{"tet_1e12.off", 0, ""},
+                      BadCase{"tet_1e-12.off", 0, ""}),
+    [](const auto& info) {
+      std::string n = info.param.file;
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
+
+TEST(Determinism, SameInputGivesByteIdenticalOutput) {
+  const fs::path a = scratch("a.vtu"), b = scratch("b.vtu");
+  for (const fs::path& out : {a, b}) {
+    const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/lbracket.stl") +
+                                     " -o " + out.string() + " --size 2 -q");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto cmp = test::run_command("cmp " + a.string() + " " + b.string());
+  EXPECT_EQ(cmp.exit_code, 0) << cmp.out;
+}
+
+TEST(Limits, MaxHexesRefusesRunawaySizesUpFront) {
+  const fs::path out = scratch("huge.vtu");
+  fs::remove(out);
+  const auto r = test::run_command("timeout 60 " + test::bin("plaster") + " mesh " + test::source("models/cube.stl") +
+                                   " -o " + out.string() + " --size 0.01 --max-hexes 1000000");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("more than the limit of 1000000 (--max-hexes)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
