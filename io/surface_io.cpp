@@ -20,6 +20,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <sstream>
 
 namespace plaster::io {
 
@@ -52,6 +53,67 @@ bool read_soup(const std::filesystem::path& path, std::vector<Point>& points,
     return CGAL::IO::read_PLY(name, points, polygons, quiet);
   } catch (const std::exception&) {
     return false;  // some readers throw on malformed input (e.g. bad_alloc on absurd counts)
+  }
+}
+
+// Element counts in OFF and PLY headers decide how much the readers allocate; a count the file
+// cannot possibly hold (an ASCII vertex takes ≥ 6 bytes, a face ≥ 8, any PLY element ≥ 1) is
+// refused before reading. CGAL 5.5's PLY reader also crashes on a property declared before any
+// element, so the header's structure is checked too.
+void check_header(const std::filesystem::path& path, const std::string& file) {
+  const std::string ext = lower_extension(path);
+  const auto size = static_cast<double>(std::filesystem::file_size(path));
+  std::ifstream in(path, std::ios::binary);
+  if (ext == ".off") {
+    std::string magic;
+    in >> magic;
+    if (magic.size() < 3 || magic.substr(magic.size() - 3) != "OFF") return;  // the reader will say
+    std::string token;
+    std::vector<double> counts;
+    while (counts.size() < 2 && in >> token) {
+      if (token[0] == '#') {
+        std::getline(in, token);
+        continue;
+      }
+      if (token == "BINARY") continue;
+      try {
+        counts.push_back(std::stod(token));
+      } catch (const std::exception&) {
+        return;
+      }
+    }
+    if (counts.size() == 2 && (counts[0] < 0 || counts[1] < 0 || 6 * counts[0] + 8 * counts[1] > size))
+      throw InputError(fmt::format("{}: declares {:.0f} vertices and {:.0f} faces, more than the file's {} bytes "
+                                   "can hold (truncated or corrupt)",
+                                   file, counts[0], counts[1], size));
+  } else if (ext == ".ply") {
+    std::string line;
+    std::getline(in, line);
+    if (line.rfind("ply", 0) != 0) throw InputError(fmt::format("{}: not a PLY file (no 'ply' magic)", file));
+    double elements = 0;
+    bool in_element = false;
+    for (int n = 0; std::getline(in, line) && n < 10000; ++n) {
+      std::istringstream words(line);
+      std::string word;
+      words >> word;
+      if (word == "end_header") {
+        if (elements > size)
+          throw InputError(fmt::format("{}: declares {:.0f} elements, more than the file's {} bytes can hold",
+                                       file, elements, size));
+        return;
+      }
+      if (word == "element") {
+        std::string name;
+        double count = -1;
+        words >> name >> count;
+        if (!words || count < 0) throw InputError(fmt::format("{}: malformed PLY header line '{}'", file, line));
+        elements += count;
+        in_element = true;
+      } else if (word == "property" && !in_element) {
+        throw InputError(fmt::format("{}: malformed PLY header: a property before any element", file));
+      }
+    }
+    throw InputError(fmt::format("{}: malformed PLY header (no end_header)", file));
   }
 }
 
@@ -160,6 +222,7 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
   if (!fs::is_regular_file(path, ec)) throw InputError(fmt::format("{}: no such file", file));
   if (fs::file_size(path, ec) == 0) throw InputError(fmt::format("{}: empty file", file));
   check_surface_extension(path);
+  check_header(path, file);
 
   std::vector<Point> points;
   std::vector<Polygon> polygons;

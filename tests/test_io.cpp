@@ -249,8 +249,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSurface{"nonmanifold_edge.off", "1 edges shared by more than two faces"},
                       BadSurface{"nonmanifold_vertex.off", "1 vertices where separate sheets touch"},
                       BadSurface{"garbage.stl", "no faces could be read"},
-                      BadSurface{"wrong_counts.off", "cannot parse"},
-                      BadSurface{"huge_count.off", "cannot parse"}),
+                      BadSurface{"wrong_counts.off", "more than the file"},
+                      BadSurface{"huge_count.off", "more than the file"}),
     [](const auto& info) {
       std::string name = std::filesystem::path(info.param.file).stem().string();
       return name;
