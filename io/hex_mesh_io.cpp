@@ -21,6 +21,8 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 namespace plaster::io {
 
@@ -58,6 +60,26 @@ std::string first_vtk_message(const std::string& text) {
   return newline == std::string::npos ? m : m.substr(0, newline);
 }
 
+// VTK's legacy reader allocates what POINTS and CELLS declare; refuse counts the file cannot hold
+// (an ASCII point takes ≥ 6 bytes, a cell-list entry ≥ 2).
+void check_legacy_counts(const std::filesystem::path& path) {
+  const auto size = static_cast<double>(std::filesystem::file_size(path));
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string keyword;
+    double a = 0, b = 0;
+    words >> keyword;
+    if (keyword == "POINTS" && (words >> a) && (a < 0 || 6 * a > size))
+      throw InputError(fmt::format("{}: declares {:.0f} points, more than the file's {} bytes can hold",
+                                   path.string(), a, size));
+    if (keyword == "CELLS" && (words >> a >> b) && (a < 0 || b < 0 || 2 * b > size))
+      throw InputError(fmt::format("{}: declares a cell list of {:.0f} entries, more than the file's {} bytes "
+                                   "can hold", path.string(), b, size));
+  }
+}
+
 Ptr<vtkUnstructuredGrid> read_grid(const std::filesystem::path& path) {
   const std::string ext = extension_of(path);
   Ptr<vtkUnstructuredGrid> grid;
@@ -74,6 +96,7 @@ Ptr<vtkUnstructuredGrid> read_grid(const std::filesystem::path& path) {
     auto reader = Ptr<vtkUnstructuredGridReader>::New();
     VtkMessages capture(reader);
     reader->SetFileName(path.c_str());
+    check_legacy_counts(path);
     if (!reader->IsFileUnstructuredGrid()) {
       throw InputError(fmt::format("{}: not a legacy VTK unstructured grid", path.string()));
     }
@@ -98,7 +121,12 @@ HexMeshFile read_hex_mesh(const std::filesystem::path& path) {
     throw InputError(fmt::format("{}: no such file", path.string()));
   if (fs::file_size(path, ec) == 0) throw InputError(fmt::format("{}: empty file", path.string()));
 
-  const Ptr<vtkUnstructuredGrid> grid = read_grid(path);
+  Ptr<vtkUnstructuredGrid> grid;
+  try {
+    grid = read_grid(path);
+  } catch (const std::bad_alloc&) {
+    throw InputError(fmt::format("{}: cannot read: it declares more data than fits in memory", path.string()));
+  }
   HexMeshFile out;
   const vtkIdType n_points = grid->GetNumberOfPoints();
   out.mesh.points.resize(n_points);

@@ -51,8 +51,8 @@ bool read_soup(const std::filesystem::path& path, std::vector<Point>& points,
     if (ext == ".off") return CGAL::IO::read_OFF(name, points, polygons, quiet);
     if (ext == ".obj") return CGAL::IO::read_OBJ(name, points, polygons, quiet);
     return CGAL::IO::read_PLY(name, points, polygons, quiet);
-  } catch (const std::exception&) {
-    return false;  // some readers throw on malformed input (e.g. bad_alloc on absurd counts)
+  } catch (const std::exception&) {  // includes bad_alloc on an absurd per-face vertex count
+    return false;
   }
 }
 

@@ -76,6 +76,19 @@ INSTANTIATE_TEST_SUITE_P(
       return n;
     });
 
+TEST(BadHexMeshes, FuzzerFindingsAreRefused) {
+  // Files libFuzzer produced that once crashed a reader or exhausted memory.
+  const auto q = test::run_command("timeout 60 " + test::bin("plaster") + " quality " +
+                                   test::source("tests/data/bad/fuzz_vtk_huge_cells.vtk"));
+  EXPECT_EQ(q.exit_code, 2);
+  EXPECT_NE(q.err.find("more than the file"), std::string::npos) << q.err;
+  const auto s = test::run_command("timeout 60 " + test::bin("plaster") + " surface " +
+                                   test::source("tests/data/bad/fuzz_off_huge_polygon.off") + " -o " +
+                                   scratch("never.off").string());
+  EXPECT_EQ(s.exit_code, 2);
+  EXPECT_NE(s.err.find("cannot parse"), std::string::npos) << s.err;
+}
+
 TEST(Determinism, SameInputGivesByteIdenticalOutput) {
   const fs::path a = scratch("a.vtu"), b = scratch("b.vtu");
   for (const fs::path& out : {a, b}) {

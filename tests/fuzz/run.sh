@@ -16,6 +16,9 @@ cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -
   -DPLASTER_NATIVE=OFF -DPLASTER_BUILD_TESTS=OFF -DPLASTER_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_stl fuzz_off fuzz_obj fuzz_ply fuzz_vtu fuzz_vtk
 mkdir -p build-fuzz/crashes
+# An absurd allocation must fail as std::bad_alloc (which the readers turn into "cannot parse"),
+# as it does outside ASan, instead of aborting the fuzzer.
+export ASAN_OPTIONS=allocator_may_return_null=1
 status=0
 for format in stl off obj ply vtu vtk; do
   corpus=build-fuzz/corpus/$format
