@@ -20,7 +20,7 @@ option(PLASTER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 option(PLASTER_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy FiltersVerdict)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy IOExodus FiltersVerdict)
 find_package(OpenMesh REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)

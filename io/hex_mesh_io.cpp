@@ -10,6 +10,7 @@
 #include <vtkCellData.h>
 #include <vtkCellTypes.h>
 #include <vtkDoubleArray.h>
+#include <vtkExodusIIWriter.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -207,11 +208,44 @@ Ptr<vtkUnstructuredGrid> to_vtk_grid(const HexMesh& mesh, const std::vector<Name
 }  // namespace
 
 namespace {
+// Gmsh 4.1 ASCII: one volume entity holding all nodes and all hexahedra (element type 5).
+void write_gmsh(const std::filesystem::path& tmp, const HexMesh& mesh) {
+  std::ofstream out(tmp);
+  out.precision(17);
+  out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  out << "$Entities\n0 0 0 1\n1 0 0 0 0 0 0 0 0\n$EndEntities\n";
+  const std::size_t n = mesh.points.size(), e = mesh.hexes.size();
+  out << "$Nodes\n1 " << n << " 1 " << n << "\n3 1 0 " << n << "\n";
+  for (std::size_t i = 1; i <= n; ++i) out << i << "\n";
+  for (const Vec3& p : mesh.points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+  out << "$EndNodes\n$Elements\n1 " << e << " 1 " << e << "\n3 1 5 " << e << "\n";
+  for (std::size_t c = 0; c < e; ++c) {
+    out << c + 1;
+    for (int v : mesh.hexes[c]) out << " " << v + 1;
+    out << "\n";
+  }
+  out << "$EndElements\n";
+  if (!out) throw std::runtime_error("write failed");
+}
+
+// Abaqus input: nodes and C3D8 elements, 1-based ids.
+void write_abaqus(const std::filesystem::path& tmp, const HexMesh& mesh) {
+  std::ofstream out(tmp);
+  out.precision(17);
+  out << "*HEADING\nplaster all-hex mesh\n*NODE\n";
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    out << i + 1 << ", " << mesh.points[i].x() << ", " << mesh.points[i].y() << ", " << mesh.points[i].z() << "\n";
+  out << "*ELEMENT, TYPE=C3D8, ELSET=PLASTER\n";
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
+    out << c + 1;
+    for (int v : mesh.hexes[c]) out << ", " << v + 1;
+    out << "\n";
+  }
+  if (!out) throw std::runtime_error("write failed");
+}
+
 void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid) {
   const std::string ext = extension_of(path);
-  if (ext != ".vtu" && ext != ".vtk")
-    throw InputError(fmt::format("{}: unsupported output format '{}' (use .vtu or .vtk)",
-                                 path.string(), path.extension().string()));
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     int ok;
     std::string messages;
@@ -224,12 +258,20 @@ void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid) {
       writer->SetCompressorTypeToZLib();
       ok = writer->Write();
       messages = capture.text;
-    } else {
+    } else if (ext == ".vtk") {
       auto writer = Ptr<vtkUnstructuredGridWriter>::New();
       VtkMessages capture(writer);
       writer->SetFileName(tmp.c_str());
       writer->SetInputData(grid);
       writer->SetFileTypeToBinary();
+      ok = writer->Write();
+      messages = capture.text;
+    } else {
+      auto writer = Ptr<vtkExodusIIWriter>::New();
+      VtkMessages capture(writer);
+      writer->SetFileName(tmp.c_str());
+      writer->SetInputData(grid);
+      writer->WriteAllTimeStepsOff();
       ok = writer->Write();
       messages = capture.text;
     }
@@ -243,7 +285,26 @@ void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid) {
 void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
                     const std::vector<NamedArray>& cell_arrays,
                     const std::vector<NamedArray>& point_arrays) {
+  const std::string ext = extension_of(path);
+  if (ext == ".msh" || ext == ".inp") {
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+      try {
+        (ext == ".msh" ? write_gmsh : write_abaqus)(tmp, mesh);
+      } catch (const std::runtime_error&) {
+        throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+      }
+    });
+    return;
+  }
+  check_hex_mesh_extension(path);
   write_grid(path, to_vtk_grid(mesh, cell_arrays, point_arrays));
+}
+
+void check_hex_mesh_extension(const std::filesystem::path& path) {
+  const std::string ext = extension_of(path);
+  if (ext != ".vtu" && ext != ".vtk" && ext != ".exo" && ext != ".msh" && ext != ".inp")
+    throw InputError(fmt::format("{}: unsupported output format '{}' (use .vtu .vtk .exo .msh .inp)",
+                                 path.string(), path.extension().string()));
 }
 
 void write_polygons_vtu(const std::filesystem::path& path, const std::vector<Vec3>& points,
@@ -262,6 +323,8 @@ void write_polygons_vtu(const std::filesystem::path& path, const std::vector<Vec
   }
   for (const NamedArray& a : cell_arrays)
     grid->GetCellData()->AddArray(to_vtk_array(a, polygons.size(), "cell"));
+  if (extension_of(path) != ".vtu")
+    throw InputError(fmt::format("{}: surfaces are written as .vtu here", path.string()));
   write_grid(path, grid);
 }
 

@@ -29,11 +29,17 @@ struct NamedArray {
   std::vector<double> values;
 };
 
-/// Writes `mesh` as .vtu (binary, zlib-compressed) or .vtk (legacy binary), chosen by extension,
-/// with the given cell and point arrays, atomically (temporary file, then rename).
+/// Writes `mesh`, format by extension, atomically (temporary file, then rename): .vtu (binary,
+/// zlib-compressed) and .vtk (legacy binary) with the given cell and point arrays, .exo (Exodus II
+/// through VTK: one element block, the cell and point arrays as variables), .msh (Gmsh 4.1 ASCII,
+/// 8-node hexahedra) and .inp (Abaqus, C3D8 elements). All use the VTK node order, which is also
+/// Gmsh's and Abaqus's for 8-node bricks.
 void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
                     const std::vector<NamedArray>& cell_arrays = {},
                     const std::vector<NamedArray>& point_arrays = {});
+
+/// Throws InputError unless the extension is one write_hex_mesh knows (call before long work).
+void check_hex_mesh_extension(const std::filesystem::path& path);
 
 /// Writes triangles and quads (each polygon a list of point ids) as a .vtu, atomically.
 void write_polygons_vtu(const std::filesystem::path& path, const std::vector<Vec3>& points,

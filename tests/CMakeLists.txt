@@ -10,7 +10,8 @@ add_executable(plaster_tests
   test_merge.cpp
   test_surface.cpp
   test_mesh_e2e.cpp
-  test_bad_inputs.cpp)
+  test_bad_inputs.cpp
+  test_formats.cpp)
 target_link_libraries(plaster_tests PRIVATE plaster_test_support plaster_front plaster_merge plaster_io plaster_core GTest::gtest
   GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
 add_dependencies(plaster_tests plaster)

@@ -84,7 +84,7 @@ Action add_mesh_command(CLI::App& app) {
       "inward, the remaining void is filled with TetGen tetrahedra split into 4 hexes each, the "
       "mesh is smoothed and self-checked, and only a mesh that passes is written.");
   sub->add_option("IN", o->input, "closed surface")->required();
-  sub->add_option("-o,--output", o->output, "hex mesh (.vtu, .vtk)")->required();
+  sub->add_option("-o,--output", o->output, "hex mesh: .vtu .vtk (with quality arrays), .exo (Exodus II), .msh (Gmsh 4.1), .inp (Abaqus C3D8)")->required();
   sub->add_option("--size", o->mesh.surface.size, "target edge length h (default: median input edge)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--feature-angle", o->mesh.surface.feature_angle, "sharp-edge angle in degrees (default 40)")
@@ -107,6 +107,7 @@ Action add_mesh_command(CLI::App& app) {
         fmt::print(stderr, "\rplaster: {:<10} {:6.1f} s", stage,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     };
+    io::check_hex_mesh_extension(o->output);
     io::SurfaceReadReport read;
     const SurfaceMesh input = io::read_surface(o->input, &read);
     const mesher::MeshResult r = mesher::mesh_surface(input, o->mesh, o->input, progress);
