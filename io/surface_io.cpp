@@ -86,6 +86,18 @@ void check_header(const std::filesystem::path& path, const std::string& file) {
       throw InputError(fmt::format("{}: declares {:.0f} vertices and {:.0f} faces, more than the file's {} bytes "
                                    "can hold (truncated or corrupt)",
                                    file, counts[0], counts[1], size));
+    if (counts.size() != 2 || magic.find("BINARY") != std::string::npos) return;
+    // Each ASCII face line starts with its vertex count, which the reader also allocates.
+    std::getline(in, token);  // rest of the counts line (the edge count)
+    for (double v = 0; v < counts[0] && std::getline(in, token);)
+      if (!token.empty() && token[0] != '#') ++v;
+    for (double f = 0; f < counts[1] && std::getline(in, token); ++f) {
+      std::istringstream face(token);
+      double k = 0;
+      if ((face >> k) && (k < 0 || 2 * k > size))
+        throw InputError(fmt::format("{}: face {:.0f} declares {:.0f} vertices, more than the file can hold",
+                                     file, f, k));
+    }
   } else if (ext == ".ply") {
     std::string line;
     std::getline(in, line);

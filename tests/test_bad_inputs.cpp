@@ -86,7 +86,7 @@ TEST(BadHexMeshes, FuzzerFindingsAreRefused) {
                                    test::source("tests/data/bad/fuzz_off_huge_polygon.off") + " -o " +
                                    scratch("never.off").string());
   EXPECT_EQ(s.exit_code, 2);
-  EXPECT_NE(s.err.find("cannot parse"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("more than the file can hold"), std::string::npos) << s.err;
 }
 
 TEST(Determinism, SameInputGivesByteIdenticalOutput) {
