@@ -1,5 +1,6 @@
 add_library(plaster_io
   atomic_file.cpp
+  file_names.cpp
   surface_io.cpp
   hex_mesh_io.cpp
   report.cpp)

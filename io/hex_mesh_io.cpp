@@ -2,6 +2,7 @@
 #include "io/hex_mesh_io.h"
 
 #include "io/atomic_file.h"
+#include "io/file_names.h"
 #include "mesher/core/error.h"
 
 #include <fmt/format.h>
@@ -30,12 +31,6 @@ namespace plaster::io {
 namespace {
 template <class T>
 using Ptr = vtkSmartPointer<T>;
-
-std::string extension_of(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 // Collects VTK error and warning messages of one algorithm instead of printing them.
 struct VtkMessages {
@@ -82,7 +77,7 @@ void check_legacy_counts(const std::filesystem::path& path) {
 }
 
 Ptr<vtkUnstructuredGrid> read_grid(const std::filesystem::path& path) {
-  const std::string ext = extension_of(path);
+  const std::string ext = lower_extension(path);
   Ptr<vtkUnstructuredGrid> grid;
   std::string messages;
   if (ext == ".vtu") {
@@ -245,7 +240,7 @@ void write_abaqus(const std::filesystem::path& tmp, const HexMesh& mesh) {
 }
 
 void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid) {
-  const std::string ext = extension_of(path);
+  const std::string ext = lower_extension(path);
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     int ok;
     std::string messages;
@@ -285,7 +280,7 @@ void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid) {
 void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
                     const std::vector<NamedArray>& cell_arrays,
                     const std::vector<NamedArray>& point_arrays) {
-  const std::string ext = extension_of(path);
+  const std::string ext = lower_extension(path);
   if (ext == ".msh" || ext == ".inp") {
     write_atomically(path, [&](const std::filesystem::path& tmp) {
       try {
@@ -301,7 +296,7 @@ void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
 }
 
 void check_hex_mesh_extension(const std::filesystem::path& path) {
-  const std::string ext = extension_of(path);
+  const std::string ext = lower_extension(path);
   if (ext != ".vtu" && ext != ".vtk" && ext != ".exo" && ext != ".msh" && ext != ".inp")
     throw InputError(fmt::format("{}: unsupported output format '{}' (use .vtu .vtk .exo .msh .inp)",
                                  path.string(), path.extension().string()));
@@ -323,7 +318,7 @@ void write_polygons_vtu(const std::filesystem::path& path, const std::vector<Vec
   }
   for (const NamedArray& a : cell_arrays)
     grid->GetCellData()->AddArray(to_vtk_array(a, polygons.size(), "cell"));
-  if (extension_of(path) != ".vtu")
+  if (lower_extension(path) != ".vtu")
     throw InputError(fmt::format("{}: surfaces are written as .vtu here", path.string()));
   write_grid(path, grid);
 }

@@ -2,6 +2,7 @@
 #include "io/surface_io.h"
 
 #include "io/atomic_file.h"
+#include "io/file_names.h"
 #include "mesher/core/error.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -27,13 +28,6 @@ namespace plaster::io {
 namespace {
 using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_3;
 using Polygon = std::vector<std::size_t>;
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 void check_surface_extension(const std::filesystem::path& path) {
   static const std::set<std::string> known = {".stl", ".off", ".obj", ".ply"};

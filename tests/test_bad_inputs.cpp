@@ -19,18 +19,13 @@ struct BadCase {
 
 class BadInputs : public ::testing::TestWithParam<BadCase> {};
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("plaster-bad-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
 }  // namespace
 
 TEST_P(BadInputs, MeshAndSurfaceRefuseOrRepair) {
   const BadCase& c = GetParam();
   const std::string input = test::source("tests/data/bad/" + c.file);
   for (const std::string command : {"mesh", "surface"}) {
-    const fs::path out = scratch(command == "mesh" ? "out.vtu" : "out.off");
+    const fs::path out = test::scratch(command == "mesh" ? "out.vtu" : "out.off");
     fs::remove(out);
     // `timeout` turns a hang into exit code 124, a crash shows as a signal (−1 here).
     const auto r = test::run_command("timeout 60 " + test::bin("plaster") + " " + command + " " + input +
@@ -84,13 +79,13 @@ TEST(BadHexMeshes, FuzzerFindingsAreRefused) {
   EXPECT_NE(q.err.find("more than the file"), std::string::npos) << q.err;
   const auto s = test::run_command("timeout 60 " + test::bin("plaster") + " surface " +
                                    test::source("tests/data/bad/fuzz_off_huge_polygon.off") + " -o " +
-                                   scratch("never.off").string());
+                                   test::scratch("never.off").string());
   EXPECT_EQ(s.exit_code, 2);
   EXPECT_NE(s.err.find("more than the file can hold"), std::string::npos) << s.err;
 }
 
 TEST(Determinism, SameInputGivesByteIdenticalOutput) {
-  const fs::path a = scratch("a.vtu"), b = scratch("b.vtu");
+  const fs::path a = test::scratch("a.vtu"), b = test::scratch("b.vtu");
   for (const fs::path& out : {a, b}) {
     const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/lbracket.stl") +
                                      " -o " + out.string() + " --size 2 -q");
@@ -101,7 +96,7 @@ TEST(Determinism, SameInputGivesByteIdenticalOutput) {
 }
 
 TEST(Limits, MaxHexesRefusesRunawaySizesUpFront) {
-  const fs::path out = scratch("huge.vtu");
+  const fs::path out = test::scratch("huge.vtu");
   fs::remove(out);
   const auto r = test::run_command("timeout 60 " + test::bin("plaster") + " mesh " + test::source("models/cube.stl") +
                                    " -o " + out.string() + " --size 0.01 --max-hexes 1000000");

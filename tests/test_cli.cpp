@@ -84,11 +84,6 @@ void expect_agreement(const nlohmann::json& j, const Reference& ref) {
   EXPECT_EQ(total, ref.hexes);
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("plaster-cli-test-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
 }  // namespace
 
 TEST(QualityCommand, AgreesWithIndependentComputationOnGmshHexMesh) {
@@ -109,7 +104,7 @@ TEST(QualityCommand, AgreesOnAMeshWithInvertedElements) {
     const Hex& h = m.hexes[k * 997];
     m.points[h[6]] = m.points[h[0]] + 0.3 * (m.points[h[0]] - m.points[h[6]]);
   }
-  const fs::path path = scratch("inverted.vtk");
+  const fs::path path = test::scratch("inverted.vtk");
   test::vtk_write_legacy(path, m);
   const Reference ref = reference_quality(test::vtk_read_grid(path).mesh);  // as stored in the file
   ASSERT_GE(ref.inverted, 5u);
@@ -128,7 +123,7 @@ TEST(QualityCommand, TextOutputNamesTheKeyNumbers) {
 }
 
 TEST(QualityCommand, WarnsAboutCellsThatAreNotHexahedra) {
-  const fs::path path = scratch("mixed.vtk");
+  const fs::path path = test::scratch("mixed.vtk");
   std::ofstream(path) << "# vtk DataFile Version 2.0\nmixed\nASCII\nDATASET UNSTRUCTURED_GRID\n"
                          "POINTS 9 double\n0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1 2 0 0\n"
                          "CELLS 2 14\n8 0 1 2 3 4 5 6 7\n4 1 8 2 5\nCELL_TYPES 2\n12\n10\n";
@@ -144,7 +139,7 @@ TEST(QualityCommand, BadInputExitsTwoNamingFileAndDefect) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/no/such/mesh.vtu: no such file"), std::string::npos) << r.err;
 
-  const fs::path garbage = scratch("garbage.vtu");
+  const fs::path garbage = test::scratch("garbage.vtu");
   std::ofstream(garbage) << "\x01\x02 not a mesh";
   r = test::run_command(plaster + " quality " + garbage.string());
   EXPECT_EQ(r.exit_code, 2);
@@ -168,7 +163,7 @@ TEST(QualityCommand, HelpExitsZero) {
 }
 
 TEST(QualityCommand, OutputCarriesPerHexQualityArrays) {
-  const fs::path out = scratch("annotated.vtu");
+  const fs::path out = test::scratch("annotated.vtu");
   const std::string mesh = test::source("models/sphere_hex.vtk");
   const auto r = test::run_command(test::bin("plaster") + " quality " + mesh + " -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -202,7 +197,7 @@ TEST(MergeCommand, WritesTwoValidHexesSharingFourNodesAndReportsEnergies) {
   std::mt19937 rng(21);
   for (int t = 0; t < 6; ++t) {
     const auto [a, b] = test::random_hex_pair(rng, static_cast<test::Placement>(t % 3));
-    const fs::path pair = scratch("pair.vtk"), out = scratch("merged.vtu");
+    const fs::path pair = test::scratch("pair.vtk"), out = test::scratch("merged.vtu");
     fs::remove(out);
     test::vtk_write_legacy(pair, two_hexes(a, b));
     const auto r = test::run_command(test::bin("plaster") + " merge " + pair.string() + " -o " +
@@ -232,10 +227,10 @@ TEST(MergeCommand, WritesTwoValidHexesSharingFourNodesAndReportsEnergies) {
 
 TEST(MergeCommand, AnythingButTwoValidHexesExitsTwoWithoutOutput) {
   const std::string plaster = test::bin("plaster");
-  const fs::path out = scratch("never.vtu");
+  const fs::path out = test::scratch("never.vtu");
   fs::remove(out);
   // Three hexes.
-  const fs::path three = scratch("three.vtk");
+  const fs::path three = test::scratch("three.vtk");
   test::vtk_write_legacy(three, test::grid_mesh(3, 1, 1));
   auto r = test::run_command(plaster + " merge " + three.string() + " -o " + out.string());
   EXPECT_EQ(r.exit_code, 2);
@@ -243,7 +238,7 @@ TEST(MergeCommand, AnythingButTwoValidHexesExitsTwoWithoutOutput) {
   // One inverted hex.
   HexMesh pair = test::grid_mesh(2, 1, 1);
   std::swap_ranges(pair.hexes[1].begin(), pair.hexes[1].begin() + 4, pair.hexes[1].begin() + 4);
-  const fs::path inverted = scratch("inverted_pair.vtk");
+  const fs::path inverted = test::scratch("inverted_pair.vtk");
   test::vtk_write_legacy(inverted, pair);
   r = test::run_command(plaster + " merge " + inverted.string() + " -o " + out.string());
   EXPECT_EQ(r.exit_code, 2);

@@ -12,12 +12,6 @@ using namespace plaster;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("plaster-formats-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
 // meshio's view of a file: points and hexahedra, as JSON on stdout.
 nlohmann::json meshio_read(const fs::path& path) {
   const auto r = test::run_command(
@@ -30,13 +24,13 @@ nlohmann::json meshio_read(const fs::path& path) {
 }  // namespace
 
 TEST(Formats, EveryOutputFormatReadsBackWithTheSameMesh) {
-  const fs::path reference = scratch("cube.vtu");
+  const fs::path reference = test::scratch("cube.vtu");
   const std::string mesh = test::bin("plaster") + " mesh " + test::source("models/cube.stl") + " --size 3 -q -o ";
   ASSERT_EQ(test::run_command(mesh + reference.string()).exit_code, 0);
   const HexMesh expected = test::vtk_read_grid(reference).mesh;
   ASSERT_GT(expected.hexes.size(), 500u);
   for (const char* ext : {".vtu", ".vtk", ".exo", ".msh", ".inp"}) {
-    const fs::path out = scratch(std::string("cube") + ext);
+    const fs::path out = test::scratch(std::string("cube") + ext);
     const auto r = test::run_command(mesh + out.string());
     ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
     const nlohmann::json m = meshio_read(out);
@@ -49,9 +43,9 @@ TEST(Formats, EveryOutputFormatReadsBackWithTheSameMesh) {
       for (int k = 0; k < 8; ++k) EXPECT_EQ(m["hexes"][c][k].get<int>(), expected.hexes[c][k]) << ext;
   }
   // Native readers: VTK for .vtk, gmsh for .msh (converted back to VTK by gmsh itself).
-  EXPECT_EQ(test::vtk_read_grid(scratch("cube.vtk")).mesh.hexes, expected.hexes);
-  const fs::path via_gmsh = scratch("cube_from_gmsh.vtk");
-  ASSERT_EQ(test::run_command("gmsh " + scratch("cube.msh").string() + " -0 -format vtk -v 1 -o " + via_gmsh.string()).exit_code, 0);
+  EXPECT_EQ(test::vtk_read_grid(test::scratch("cube.vtk")).mesh.hexes, expected.hexes);
+  const fs::path via_gmsh = test::scratch("cube_from_gmsh.vtk");
+  ASSERT_EQ(test::run_command("gmsh " + test::scratch("cube.msh").string() + " -0 -format vtk -v 1 -o " + via_gmsh.string()).exit_code, 0);
   const test::VtkGrid g = test::vtk_read_grid(via_gmsh);
   EXPECT_EQ(g.mesh.hexes.size(), expected.hexes.size());
   EXPECT_EQ(g.mesh.points.size(), expected.points.size());
@@ -59,7 +53,7 @@ TEST(Formats, EveryOutputFormatReadsBackWithTheSameMesh) {
 
 TEST(Formats, UnknownOutputFormatIsRefusedBeforeMeshing) {
   const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/cube.stl") + " -o " +
-                                   scratch("cube.xyz").string());
+                                   test::scratch("cube.xyz").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unsupported output format"), std::string::npos) << r.err;
 }

@@ -20,12 +20,6 @@ using namespace plaster;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("plaster-io-test-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 HexMesh jittered_grid() {
@@ -52,7 +46,7 @@ bool is_closed(const SurfaceMesh& m) {
 TEST(HexMeshIo, VtuRoundTripKeepsPointsCellsAndArrays) {
   const HexMesh m = jittered_grid();
   const auto q = hex_quality_arrays(m);
-  const fs::path path = scratch("grid.vtu");
+  const fs::path path = test::scratch("grid.vtu");
   io::write_hex_mesh(path, m, {{"scaled_jacobian", q.scaled_jacobian}, {"condition", q.condition}});
   // Read back through VTK directly and through plaster's reader.
   for (const HexMesh& back : {test::vtk_read_grid(path).mesh, io::read_hex_mesh(path).mesh}) {
@@ -66,7 +60,7 @@ TEST(HexMeshIo, VtuRoundTripKeepsPointsCellsAndArrays) {
 
 TEST(HexMeshIo, LegacyVtkRoundTrip) {
   const HexMesh m = jittered_grid();
-  const fs::path path = scratch("grid.vtk");
+  const fs::path path = test::scratch("grid.vtk");
   io::write_hex_mesh(path, m);
   const HexMesh back = test::vtk_read_grid(path).mesh;
   EXPECT_EQ(back.hexes, m.hexes);
@@ -75,22 +69,22 @@ TEST(HexMeshIo, LegacyVtkRoundTrip) {
 
 TEST(HexMeshIo, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
   const HexMesh m = jittered_grid();
-  const fs::path path = scratch("kept.vtu");
+  const fs::path path = test::scratch("kept.vtu");
   io::write_hex_mesh(path, m);
   const auto size_before = fs::file_size(path);
   // A cell array of the wrong length makes the write fail before anything reaches `path`.
   EXPECT_THROW(io::write_hex_mesh(path, m, {{"bad", {1.0, 2.0}}}), std::exception);
   EXPECT_EQ(fs::file_size(path), size_before);
-  const fs::path fresh = scratch("never.vtu");
+  const fs::path fresh = test::scratch("never.vtu");
   EXPECT_THROW(io::write_hex_mesh(fresh, m, {{"bad", {1.0}}}), std::exception);
   EXPECT_FALSE(fs::exists(fresh));
   for (const auto& entry : fs::directory_iterator(path.parent_path()))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
-  EXPECT_THROW(io::write_hex_mesh(scratch("no/such/dir/x.vtu"), m), std::exception);
+  EXPECT_THROW(io::write_hex_mesh(test::scratch("no/such/dir/x.vtu"), m), std::exception);
 }
 
 TEST(HexMeshIo, OtherCellTypesAreCountedNotDropped) {
-  const fs::path path = scratch("mixed.vtk");
+  const fs::path path = test::scratch("mixed.vtk");
   write_text(path,
              "# vtk DataFile Version 2.0\nmixed\nASCII\nDATASET UNSTRUCTURED_GRID\n"
              "POINTS 9 double\n0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1 2 0 0\n"
@@ -111,21 +105,21 @@ TEST(HexMeshIo, ReadErrorsNameTheDefect) {
     }
     return std::string("no InputError");
   };
-  EXPECT_NE(message(scratch("missing.vtu")).find("no such file"), std::string::npos);
-  write_text(scratch("empty.vtu"), "");
-  EXPECT_NE(message(scratch("empty.vtu")).find("empty file"), std::string::npos);
-  write_text(scratch("garbage.vtu"), "this is not XML at all\n");
-  EXPECT_NE(message(scratch("garbage.vtu")).find("cannot read"), std::string::npos);
-  write_text(scratch("garbage.vtk"), "# vtk DataFile Version 2.0\nnope\n");
-  EXPECT_NE(message(scratch("garbage.vtk")).find("garbage.vtk"), std::string::npos);
-  write_text(scratch("mesh.xyz"), "1 2 3\n");
-  EXPECT_NE(message(scratch("mesh.xyz")).find("unsupported mesh format"), std::string::npos);
-  const fs::path tets = scratch("tets.vtk");
+  EXPECT_NE(message(test::scratch("missing.vtu")).find("no such file"), std::string::npos);
+  write_text(test::scratch("empty.vtu"), "");
+  EXPECT_NE(message(test::scratch("empty.vtu")).find("empty file"), std::string::npos);
+  write_text(test::scratch("garbage.vtu"), "this is not XML at all\n");
+  EXPECT_NE(message(test::scratch("garbage.vtu")).find("cannot read"), std::string::npos);
+  write_text(test::scratch("garbage.vtk"), "# vtk DataFile Version 2.0\nnope\n");
+  EXPECT_NE(message(test::scratch("garbage.vtk")).find("garbage.vtk"), std::string::npos);
+  write_text(test::scratch("mesh.xyz"), "1 2 3\n");
+  EXPECT_NE(message(test::scratch("mesh.xyz")).find("unsupported mesh format"), std::string::npos);
+  const fs::path tets = test::scratch("tets.vtk");
   write_text(tets, "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
                    "POINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\n"
                    "CELL_TYPES 1\n10\n");
   EXPECT_NE(message(tets).find("no hexahedra"), std::string::npos);
-  const fs::path bad_id = scratch("bad_id.vtk");
+  const fs::path bad_id = test::scratch("bad_id.vtk");
   write_text(bad_id, "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\n"
                      "POINTS 2 double\n0 0 0 1 0 0\nCELLS 1 9\n8 0 1 2 3 4 5 6 7\n"
                      "CELL_TYPES 1\n12\n");
@@ -174,7 +168,7 @@ TEST(SurfaceIo, AsciiAndBinaryStlOfTheSameModelAgree) {
 }
 
 TEST(SurfaceIo, UpperCaseExtensionIsAccepted) {
-  const fs::path upper = scratch("CUBE.STL");
+  const fs::path upper = test::scratch("CUBE.STL");
   fs::copy_file(test::source("models/cube.stl"), upper, fs::copy_options::overwrite_existing);
   EXPECT_GT(io::read_surface(upper).n_faces(), 100u);
 }
@@ -182,8 +176,8 @@ TEST(SurfaceIo, UpperCaseExtensionIsAccepted) {
 TEST(SurfaceIo, WriteThenReadKeepsTheSurface) {
   const SurfaceMesh m = io::read_surface(test::source("models/torus.off"));
   for (const char* name : {"t.off", "t.obj", "t.ply", "t.stl"}) {
-    io::write_surface(scratch(name), m);
-    const SurfaceMesh back = io::read_surface(scratch(name));
+    io::write_surface(test::scratch(name), m);
+    const SurfaceMesh back = io::read_surface(test::scratch(name));
     EXPECT_EQ(back.n_faces(), m.n_faces()) << name;
     EXPECT_EQ(back.n_vertices(), m.n_vertices()) << name;
   }
@@ -198,18 +192,18 @@ TEST(SurfaceIo, ReadErrorsNameTheDefect) {
     }
     return std::string("no InputError");
   };
-  EXPECT_NE(message(scratch("missing.stl")).find("no such file"), std::string::npos);
-  write_text(scratch("empty.stl"), "");
-  EXPECT_NE(message(scratch("empty.stl")).find("empty file"), std::string::npos);
-  write_text(scratch("surface.xyz"), "1 2 3\n");
-  EXPECT_NE(message(scratch("surface.xyz")).find("unsupported surface format"), std::string::npos);
-  write_text(scratch("garbage.off"), "OFF\nthis is not a count\n");
-  EXPECT_NE(message(scratch("garbage.off")).find("garbage.off"), std::string::npos);
-  write_text(scratch("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
-  EXPECT_NE(message(scratch("nofaces.off")).find("no faces"), std::string::npos);
+  EXPECT_NE(message(test::scratch("missing.stl")).find("no such file"), std::string::npos);
+  write_text(test::scratch("empty.stl"), "");
+  EXPECT_NE(message(test::scratch("empty.stl")).find("empty file"), std::string::npos);
+  write_text(test::scratch("surface.xyz"), "1 2 3\n");
+  EXPECT_NE(message(test::scratch("surface.xyz")).find("unsupported surface format"), std::string::npos);
+  write_text(test::scratch("garbage.off"), "OFF\nthis is not a count\n");
+  EXPECT_NE(message(test::scratch("garbage.off")).find("garbage.off"), std::string::npos);
+  write_text(test::scratch("nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+  EXPECT_NE(message(test::scratch("nofaces.off")).find("no faces"), std::string::npos);
   // Binary PLY keeps raw floats, so a NaN coordinate reaches the reader's own check.
   {
-    std::ofstream ply(scratch("nan.ply"), std::ios::binary);
+    std::ofstream ply(test::scratch("nan.ply"), std::ios::binary);
     ply << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
            "property float y\nproperty float z\nelement face 1\n"
            "property list uchar int vertex_indices\nend_header\n";
@@ -220,7 +214,7 @@ TEST(SurfaceIo, ReadErrorsNameTheDefect) {
     ply.write(reinterpret_cast<const char*>(&n), 1);
     ply.write(reinterpret_cast<const char*>(ids), sizeof ids);
   }
-  EXPECT_NE(message(scratch("nan.ply")).find("non-finite"), std::string::npos);
+  EXPECT_NE(message(test::scratch("nan.ply")).find("non-finite"), std::string::npos);
 }
 
 // The hand-made defect corpus in tests/data/bad (see make_bad.py there).

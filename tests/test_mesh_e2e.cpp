@@ -16,12 +16,6 @@ using namespace plaster;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("plaster-e2e-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
 // VTK hexahedron faces, written out here rather than taken from plaster's core.
 constexpr int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
 
@@ -95,7 +89,7 @@ std::string fmt_command(const Model& c, const fs::path& out, const fs::path& rep
 TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   const Model& c = GetParam();
   const std::string name = fs::path(c.file).stem().string();
-  const fs::path out = scratch(name + ".vtu"), report = scratch(name + ".json");
+  const fs::path out = test::scratch(name + ".vtu"), report = test::scratch(name + ".json");
   const auto r = test::run_command(fmt_command(c, out, report));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Independent ind = check_file(out);
@@ -132,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(Models, MeshModels,
 
 TEST(MeshCommand, BadInputExitsTwoAndWritesNothing) {
   for (const char* bad : {"open.off", "nonmanifold_vertex.off", "garbage.stl"}) {
-    const fs::path out = scratch("never.vtu");
+    const fs::path out = test::scratch("never.vtu");
     const auto r = test::run_command(test::bin("plaster") + " mesh " +
                                      test::source(std::string("tests/data/bad/") + bad) + " -o " + out.string());
     EXPECT_EQ(r.exit_code, 2) << bad;
@@ -142,7 +136,7 @@ TEST(MeshCommand, BadInputExitsTwoAndWritesNothing) {
 }
 
 TEST(MeshCommand, ShellOnlyWritesTheLayers) {
-  const fs::path out = scratch("shell.vtu"), report = scratch("shell.json");
+  const fs::path out = test::scratch("shell.vtu"), report = test::scratch("shell.json");
   const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
                                    " -o " + out.string() + " --size 1.2 --layers 3 --shell-only --report " +
                                    report.string());

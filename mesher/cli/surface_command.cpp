@@ -1,6 +1,7 @@
 // `plaster surface IN -o OUT`: the prepared surface the mesher starts from (or its quad front).
 #include "front/prepare_surface.h"
 #include "front/quad_front.h"
+#include "io/file_names.h"
 #include "io/hex_mesh_io.h"
 #include "io/surface_io.h"
 #include "mesher/cli/commands.h"
@@ -8,7 +9,6 @@
 
 #include <fmt/format.h>
 
-#include <cctype>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -17,9 +17,7 @@ namespace plaster::cli {
 
 namespace {
 void write_polygon_surface(const std::string& path, const SurfaceMesh& mesh) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".vtu") return io::write_surface(path, mesh);
+  if (io::lower_extension(path) != ".vtu") return io::write_surface(path, mesh);
   std::vector<Vec3> points;
   for (auto v : mesh.vertices()) points.emplace_back(mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]);
   std::vector<std::vector<int>> polygons;
@@ -63,9 +61,7 @@ Action add_surface_command(CLI::App& app) {
       for (const auto& w : s.warnings) fmt::print(stderr, "plaster: warning: {}\n", w);
     }
     if (o->quads) {
-      std::string ext = std::filesystem::path(o->output).extension().string();
-      for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (ext == ".stl") throw InputError(fmt::format("{}: STL cannot hold quads; use .off .obj .ply .vtu", o->output));
+      if (io::lower_extension(o->output) == ".stl") throw InputError(fmt::format("{}: STL cannot hold quads; use .off .obj .ply .vtu", o->output));
       write_polygon_surface(o->output, front::quad_surface(front::split_into_quads(s.mesh)));
     } else {
       write_polygon_surface(o->output, s.mesh);

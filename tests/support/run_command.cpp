@@ -36,6 +36,13 @@ CommandResult run_command(const std::string& command) {
 
 std::string bin(const std::string& name) { return std::string(PLASTER_BIN_DIR) + "/" + name; }
 
+std::filesystem::path scratch(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("plaster-test-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
 std::string source(const std::string& relative) {
   return std::string(PLASTER_SOURCE_DIR) + "/" + relative;
 }

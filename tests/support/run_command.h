@@ -1,6 +1,7 @@
 // Test helper: run a shell command, capturing exit code, stdout and stderr.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 namespace plaster::test {
@@ -15,6 +16,9 @@ CommandResult run_command(const std::string& command);
 
 /// The path of a built executable, e.g. bin("plaster").
 std::string bin(const std::string& name);
+
+/// A path in this test process's scratch folder (created on first use) under the temp dir.
+std::filesystem::path scratch(const std::string& name);
 
 /// A path under the source tree, e.g. source("models/cube.stl").
 std::string source(const std::string& relative);
