@@ -56,23 +56,31 @@ std::string first_vtk_message(const std::string& text) {
   return newline == std::string::npos ? m : m.substr(0, newline);
 }
 
-// VTK's legacy reader allocates what POINTS and CELLS declare; refuse counts the file cannot hold
-// (an ASCII point takes ≥ 6 bytes, a cell-list entry ≥ 2).
+// VTK's legacy reader allocates what POINTS and CELLS declare and trusts them: refuse counts that
+// are not whole numbers (VTK 9.1 crashes on "CELLS 2 0.38", a fuzzer finding), a cell list too
+// short for its cells (each takes ≥ 2 entries), or counts the file cannot hold (an ASCII point
+// takes ≥ 6 bytes, a cell-list entry ≥ 2).
 void check_legacy_counts(const std::filesystem::path& path) {
   const auto size = static_cast<double>(std::filesystem::file_size(path));
+  const auto whole = [](const std::string& token, double& value) {
+    if (token.empty() || token.find_first_not_of("0123456789") != std::string::npos) return false;
+    value = std::stod(token);
+    return true;
+  };
   std::ifstream in(path, std::ios::binary);
   std::string line;
   while (std::getline(in, line)) {
     std::istringstream words(line);
-    std::string keyword;
+    std::string keyword, first, second;
+    words >> keyword >> first >> second;
     double a = 0, b = 0;
-    words >> keyword;
-    if (keyword == "POINTS" && (words >> a) && (a < 0 || 6 * a > size))
-      throw InputError(fmt::format("{}: declares {:.0f} points, more than the file's {} bytes can hold",
-                                   path.string(), a, size));
-    if (keyword == "CELLS" && (words >> a >> b) && (a < 0 || b < 0 || 2 * b > size))
-      throw InputError(fmt::format("{}: declares a cell list of {:.0f} entries, more than the file's {} bytes "
-                                   "can hold", path.string(), b, size));
+    if (keyword == "POINTS" && (!whole(first, a) || 6 * a > size))
+      throw InputError(fmt::format("{}: bad point count '{}' (not a whole number, or more than the file's {} "
+                                   "bytes can hold)", path.string(), first, size));
+    if (keyword == "CELLS" && (!whole(first, a) || !whole(second, b) || b < 2 * a || 2 * b > size))
+      throw InputError(fmt::format("{}: bad cell list size '{} {}' (not whole numbers, too short for its "
+                                   "cells, or more than the file's {} bytes can hold)",
+                                   path.string(), first, second, size));
   }
 }
 

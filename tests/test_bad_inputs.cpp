@@ -76,7 +76,11 @@ TEST(BadHexMeshes, FuzzerFindingsAreRefused) {
   const auto q = test::run_command("timeout 60 " + test::bin("plaster") + " quality " +
                                    test::source("tests/data/bad/fuzz_vtk_huge_cells.vtk"));
   EXPECT_EQ(q.exit_code, 2);
-  EXPECT_NE(q.err.find("more than the file"), std::string::npos) << q.err;
+  EXPECT_NE(q.err.find("bad cell list size"), std::string::npos) << q.err;
+  const auto fractional = test::run_command("timeout 60 " + test::bin("plaster") + " quality " +
+                                            test::source("tests/data/bad/fuzz_vtk_fractional_cells.vtk"));
+  EXPECT_EQ(fractional.exit_code, 2);
+  EXPECT_NE(fractional.err.find("bad cell list size"), std::string::npos) << fractional.err;
   const auto s = test::run_command("timeout 60 " + test::bin("plaster") + " surface " +
                                    test::source("tests/data/bad/fuzz_off_huge_polygon.off") + " -o " +
                                    test::scratch("never.off").string());
