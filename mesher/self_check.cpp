@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <map>
+#include <vector>
 #include <set>
 
 namespace plaster::mesher {
@@ -18,8 +18,12 @@ SelfCheck check_mesh(const HexMesh& mesh) {
     r.reason = std::move(reason);
     return r;
   };
-  // Face (sorted node ids) → the oriented faces (as seen from each hex) that use it.
-  std::map<std::array<int, 4>, std::vector<std::array<int, 4>>> faces;
+  // Every hex face as (sorted node ids, oriented ids); sorting brings the uses of a face together.
+  struct FaceUse {
+    std::array<int, 4> key, oriented;
+  };
+  std::vector<FaceUse> uses;
+  uses.reserve(6 * mesh.hexes.size());
   for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
     const Hex& h = mesh.hexes[c];
     if (std::set<int>(h.begin(), h.end()).size() != 8)
@@ -34,12 +38,13 @@ SelfCheck check_mesh(const HexMesh& mesh) {
                                 c, h[k], x(0, k), x(1, k), x(2, k)));
     r.volume += hex_volume(x);
     for (const auto& f : kHexFaces) {
-      const std::array<int, 4> oriented = {h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
-      std::array<int, 4> sorted = oriented;
-      std::sort(sorted.begin(), sorted.end());
-      faces[sorted].push_back(oriented);
+      FaceUse u{{}, {h[f[0]], h[f[1]], h[f[2]], h[f[3]]}};
+      u.key = u.oriented;
+      std::sort(u.key.begin(), u.key.end());
+      uses.push_back(u);
     }
   }
+  std::sort(uses.begin(), uses.end(), [](const FaceUse& a, const FaceUse& b) { return a.key < b.key; });
   // An oriented quad and its reverse as the same cyclic sequence read backwards.
   const auto opposite = [](const std::array<int, 4>& a, const std::array<int, 4>& b) {
     for (int s = 0; s < 4; ++s) {
@@ -49,26 +54,34 @@ SelfCheck check_mesh(const HexMesh& mesh) {
     }
     return false;
   };
-  std::map<std::pair<int, int>, int> boundary_edges;  // directed edge → count
-  for (const auto& [key, uses] : faces) {
-    if (uses.size() > 2)
-      return fail(fmt::format("a face is shared by {} hexes (nodes {} {} {} {})", uses.size(),
-                              key[0], key[1], key[2], key[3]));
-    if (uses.size() == 2) {
-      if (!opposite(uses[0], uses[1]))
+  std::vector<std::pair<int, int>> boundary_edges;  // directed edges of the boundary quads
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    const auto& key = uses[i].key;
+    if (j - i > 2)
+      return fail(fmt::format("a face is shared by {} hexes (nodes {} {} {} {})", j - i, key[0], key[1], key[2], key[3]));
+    if (j - i == 2) {
+      if (!opposite(uses[i].oriented, uses[i + 1].oriented))
         return fail(fmt::format("an interior face is not seen oppositely by its two hexes (nodes {} {} {} {})",
                                 key[0], key[1], key[2], key[3]));
       ++r.interior_faces;
     } else {
       ++r.boundary_faces;
-      const auto& q = uses[0];
-      for (int i = 0; i < 4; ++i) ++boundary_edges[{q[i], q[(i + 1) % 4]}];
+      const auto& q = uses[i].oriented;
+      for (int k = 0; k < 4; ++k) boundary_edges.emplace_back(q[k], q[(k + 1) % 4]);
     }
+    i = j;
   }
-  for (const auto& [edge, count] : boundary_edges)
-    if (count != 1 || !boundary_edges.count({edge.second, edge.first}))
+  // Closed and consistently oriented: each directed boundary edge once, and its reverse once.
+  std::sort(boundary_edges.begin(), boundary_edges.end());
+  for (std::size_t i = 0; i < boundary_edges.size(); ++i) {
+    const auto& e = boundary_edges[i];
+    const bool repeated = i + 1 < boundary_edges.size() && boundary_edges[i + 1] == e;
+    if (repeated || !std::binary_search(boundary_edges.begin(), boundary_edges.end(), std::make_pair(e.second, e.first)))
       return fail(fmt::format("the boundary is not a closed surface at the edge between nodes {} and {}",
-                              edge.first, edge.second));
+                              e.first, e.second));
+  }
   return r;
 }
 

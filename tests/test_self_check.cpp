@@ -1,0 +1,49 @@
+// The mesher's self-check accepts a valid mesh and names each kind of broken one.
+#include "mesher/self_check.h"
+#include "tests/support/random_hex.h"
+
+#include <gtest/gtest.h>
+
+using namespace plaster;
+
+TEST(SelfCheck, AcceptsAGridAndCountsItsFaces) {
+  const mesher::SelfCheck r = mesher::check_mesh(test::grid_mesh(3, 2, 2));
+  EXPECT_TRUE(r.ok) << r.reason;
+  // 3×2×2 cells: interior faces 2·2·2 + 3·1·2 + 3·2·1 = 20; boundary 2·(3·2 + 3·2 + 2·2) = 32.
+  EXPECT_EQ(r.interior_faces, 20u);
+  EXPECT_EQ(r.boundary_faces, 32u);
+  EXPECT_NEAR(r.volume, 12.0, 1e-12);
+}
+
+TEST(SelfCheck, NamesEachDefect) {
+  const auto reason = [](const HexMesh& m) {
+    const mesher::SelfCheck r = mesher::check_mesh(m);
+    EXPECT_FALSE(r.ok);
+    return r.reason;
+  };
+  HexMesh inverted = test::grid_mesh(2, 1, 1);
+  std::swap_ranges(inverted.hexes[1].begin(), inverted.hexes[1].begin() + 4, inverted.hexes[1].begin() + 4);
+  EXPECT_NE(reason(inverted).find("non-positive corner Jacobian"), std::string::npos);
+
+  HexMesh doubled = test::grid_mesh(1, 1, 1);
+  doubled.hexes.push_back(doubled.hexes[0]);  // two hexes on the same spot
+  EXPECT_NE(reason(doubled).find("not seen oppositely"), std::string::npos);
+
+  HexMesh three = test::grid_mesh(2, 1, 1);
+  three.hexes.push_back(three.hexes[1]);
+  three.hexes.push_back(three.hexes[1]);
+  EXPECT_NE(reason(three).find("shared by 3 hexes"), std::string::npos);
+
+  HexMesh repeated = test::grid_mesh(1, 1, 1);
+  repeated.hexes[0][7] = repeated.hexes[0][6];
+  EXPECT_NE(reason(repeated).find("repeats a node"), std::string::npos);
+
+  HexMesh missing = test::grid_mesh(1, 1, 1);
+  missing.hexes[0][0] = 99;
+  EXPECT_NE(reason(missing).find("missing node 99"), std::string::npos);
+
+  // Two cubes touching along an edge only: the boundary is not a manifold surface there.
+  HexMesh edge = test::grid_mesh(2, 2, 1);
+  edge.hexes.erase(edge.hexes.begin() + 1, edge.hexes.begin() + 3);  // keep cells (0,0) and (1,1)
+  EXPECT_NE(reason(edge).find("not a closed surface"), std::string::npos);
+}
