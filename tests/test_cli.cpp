@@ -207,7 +207,9 @@ TEST(MergeCommand, WritesTwoValidHexesSharingFourNodesAndReportsEnergies) {
     ASSERT_EQ(j["pairing_energies"].size(), 24u);
     const double chosen = j["pairing_energies"][j["pairing"].get<int>()].get<double>();
     for (const auto& e : j["pairing_energies"])
-      if (!e.is_null()) EXPECT_LE(chosen, e.get<double>());
+      if (!e.is_null()) {
+        EXPECT_LE(chosen, e.get<double>());
+      }
     const auto& history = j["cg_energy_history"];
     ASSERT_GE(history.size(), 1u);
     for (std::size_t k = 1; k < history.size(); ++k)

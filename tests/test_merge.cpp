@@ -203,7 +203,9 @@ TEST(MergePair, TwistedPairingsGetMaxEnergy) {
     const auto& q = face_pairings()[p];
     bool reverses_cycle = true;
     for (int i = 0; i < 4; ++i) reverses_cycle &= q[i] == (q[0] - i + 4) % 4;
-    if (!reverses_cycle) EXPECT_EQ(m.pairing_energies[p], kMaxEnergy) << "pairing " << p;
+    if (!reverses_cycle) {
+      EXPECT_EQ(m.pairing_energies[p], kMaxEnergy) << "pairing " << p;
+    }
   }
 }
 
