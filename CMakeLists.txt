@@ -30,14 +30,15 @@ find_package(CGAL REQUIRED)
 add_compile_options(-Wall -Wextra)
 if(PLASTER_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12's AVX-512 intrinsics start from _mm512_undefined_pd(), which -Wmaybe-uninitialized
+  # reports in every file using Eigen (avx512fintrin.h, '__Y'): a false positive.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(PLASTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-endif()
-# GCC 12 reports Eigen fixed-size temporaries as maybe-uninitialized (false positive).
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
 add_subdirectory(mesher/core)   # plaster_core: HexMesh, hex element maths, quality (leaf)

@@ -31,7 +31,7 @@ TEST(HexElement, DerivativesMatchCentralDifferences) {
     const auto d = shape_derivatives(xi);
     for (int a = 0; a < 3; ++a) {
       const Vec3 e = h * Vec3::Unit(a);
-      const auto fd = (shape_functions(xi + e) - shape_functions(xi - e)) / (2 * h);
+      const Eigen::Matrix<double, 8, 1> fd = (shape_functions(xi + e) - shape_functions(xi - e)) / (2 * h);
       EXPECT_LT((fd - d.col(a)).norm(), 1e-9);
     }
   }
