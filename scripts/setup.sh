@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config python3
-  libeigen3-dev libopenmesh-dev libtet1.5-dev libvtk9-dev libgtest-dev libbenchmark-dev
+  libeigen3-dev libopenmesh-dev libtet1.5-dev libvtk9-dev libgtest-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libcgal-dev libgmp-dev libmpfr-dev gmsh python3-meshio)
 missing=()
 for p in "${packages[@]}"; do
