@@ -50,4 +50,24 @@ std::string quality_text(const QualitySummary& s) {
   return t;
 }
 
+std::string quality_comparison_text(const std::string& name_a, const QualitySummary& a,
+                                    const std::string& name_b, const QualitySummary& b) {
+  std::string t = fmt::format("{:<28} {:>16} {:>16}\n", "", name_a.substr(name_a.find_last_of('/') + 1),
+                              name_b.substr(name_b.find_last_of('/') + 1));
+  const auto row = [&](const char* label, double x, double y, const char* format) {
+    t += fmt::format("{:<28} {:>16} {:>16}\n", label, fmt::format(fmt::runtime(format), x), fmt::format(fmt::runtime(format), y));
+  };
+  row("hexes", a.hexes, b.hexes, "{:.0f}");
+  row("nodes", a.nodes, b.nodes, "{:.0f}");
+  row("inverted hexes", a.inverted, b.inverted, "{:.0f}");
+  row("min scaled Jacobian", a.min_scaled_jacobian, b.min_scaled_jacobian, "{:.4f}");
+  row("p1 scaled Jacobian", a.p01_scaled_jacobian, b.p01_scaled_jacobian, "{:.4f}");
+  row("median scaled Jacobian", a.median_scaled_jacobian, b.median_scaled_jacobian, "{:.4f}");
+  row("mean scaled Jacobian", a.mean_scaled_jacobian, b.mean_scaled_jacobian, "{:.4f}");
+  row("mean corner condition", a.mean_corner_condition, b.mean_corner_condition, "{:.4f}");
+  row("max corner condition", a.max_corner_condition, b.max_corner_condition, "{:.4g}");
+  row("volume", a.volume, b.volume, "{:.6g}");
+  return t;
+}
+
 }  // namespace plaster::io

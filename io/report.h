@@ -17,4 +17,8 @@ nlohmann::json quality_json(const QualitySummary& summary);
 /// A few aligned lines for a terminal.
 std::string quality_text(const QualitySummary& summary);
 
+/// Two summaries side by side, one row per number, for a terminal.
+std::string quality_comparison_text(const std::string& name_a, const QualitySummary& a,
+                                    const std::string& name_b, const QualitySummary& b);
+
 }  // namespace plaster::io

@@ -249,3 +249,23 @@ TEST(MergeCommand, AnythingButTwoValidHexesExitsTwoWithoutOutput) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(QualityCommand, CompareRatesTwoMeshesSideBySide) {
+  const std::string a = test::source("models/sphere_hex.vtk");
+  HexMesh grid = test::grid_mesh(2, 2, 2);
+  const fs::path b = test::scratch("grid.vtk");
+  test::vtk_write_legacy(b, grid);
+  auto r = test::run_command(test::bin("plaster") + " quality " + a + " --compare " + b.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j[a]["hexes"].get<int>(), 5740);
+  EXPECT_EQ(j[b.string()]["hexes"].get<int>(), 8);
+  EXPECT_DOUBLE_EQ(j[b.string()]["mean_corner_condition"].get<double>(), 3.0);
+  r = test::run_command(test::bin("plaster") + " quality " + a + " --compare " + b.string());
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("sphere_hex.vtk"), std::string::npos);
+  EXPECT_NE(r.out.find("grid.vtk"), std::string::npos);
+  EXPECT_NE(r.out.find("mean corner condition"), std::string::npos);
+  r = test::run_command(test::bin("plaster") + " quality " + a + " --compare /no/such.vtu");
+  EXPECT_EQ(r.exit_code, 2);
+}

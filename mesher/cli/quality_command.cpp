@@ -16,6 +16,7 @@ Action add_quality_command(CLI::App& app) {
   struct Options {
     std::string mesh;
     std::string output;
+    std::string compare;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -25,6 +26,8 @@ Action add_quality_command(CLI::App& app) {
       "its 8 corners, 1 = ideal) and Knupp's corner condition number (3 = perfect corner).");
   sub->add_option("MESH", o->mesh, "hex mesh file (.vtu, .vtk)")->required();
   sub->add_flag("--json", o->json, "print one JSON object instead of a table");
+  sub->add_option("--compare", o->compare,
+                  "a second hex mesh to rate next to the first (e.g. another mesher's on the same model)");
   sub->add_option("-o,--output", o->output,
                   "also write the hexes (.vtu/.vtk) with cell arrays scaled_jacobian and condition");
   return [o] {
@@ -40,6 +43,15 @@ Action add_quality_command(CLI::App& app) {
       other += count;
       fmt::print(stderr, "plaster: warning: {}: {} {} cells are not hexahedra and were not rated\n",
                  o->mesh, count, type);
+    }
+    if (!o->compare.empty()) {
+      const QualitySummary other = summarize_quality(io::read_hex_mesh(o->compare).mesh);
+      if (o->json) {
+        fmt::print("{}\n", nlohmann::json{{o->mesh, io::quality_json(summary)}, {o->compare, io::quality_json(other)}}.dump(2));
+      } else {
+        fmt::print("{}", io::quality_comparison_text(o->mesh, summary, o->compare, other));
+      }
+      return 0;
     }
     if (o->json) {
       nlohmann::json j = io::quality_json(summary);
