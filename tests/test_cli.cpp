@@ -269,3 +269,28 @@ TEST(QualityCommand, CompareRatesTwoMeshesSideBySide) {
   r = test::run_command(test::bin("plaster") + " quality " + a + " --compare /no/such.vtu");
   EXPECT_EQ(r.exit_code, 2);
 }
+
+TEST(QualityCommand, HtmlReportIsSelfContainedAndListsTheWorstHexes) {
+  const std::string mesh = test::source("models/sphere_hex.vtk");
+  const fs::path html = test::scratch("report.html");
+  const auto r = test::run_command(test::bin("plaster") + " quality " + mesh + " --html " + html.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(html);
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(std::count(page.begin(), page.end(), '\n') > 20, true);
+  for (const char* external : {"src=", "href=", "<link", "@import", "url("})
+    EXPECT_EQ(page.find(external), std::string::npos) << external;
+  EXPECT_EQ(test::count_substrings(page, "<svg"), 2u);
+  // The worst hex by Verdict's scaled Jacobian, computed here, heads the table.
+  const test::VtkGrid grid = test::vtk_read_grid(mesh);
+  std::size_t worst = 0;
+  double worst_sj = 2;
+  for (std::size_t c = 0; c < grid.mesh.hexes.size(); ++c) {
+    const double sj = test::vtk_hex_scaled_jacobian(hex_points(grid.mesh, c));
+    if (sj < worst_sj) worst_sj = sj, worst = c;
+  }
+  const auto table = page.find("worst hexes");
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_NE(page.find("<tr><td>" + std::to_string(worst) + "</td>", table), std::string::npos);
+  EXPECT_EQ(test::count_substrings(page.substr(table), "<tr><td>"), 20u);
+}

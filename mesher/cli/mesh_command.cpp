@@ -1,6 +1,8 @@
 // `plaster mesh IN -o OUT.vtu`: the main job — closed surface to checked all-hex mesh.
 #include "io/atomic_file.h"
+#include "io/file_names.h"
 #include "io/hex_mesh_io.h"
+#include "io/html_report.h"
 #include "io/report.h"
 #include "io/surface_io.h"
 #include "mesher/cli/commands.h"
@@ -97,7 +99,9 @@ Action add_mesh_command(CLI::App& app) {
   sub->add_option("--max-hexes", o->mesh.max_hexes,
                   "refuse inputs whose mesh would exceed this many hexes (default 20000000)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--report", o->report, "write a JSON report (quality, regions, seconds per stage)");
+  sub->add_option("--report", o->report,
+                  "write a report: JSON (quality, regions, seconds per stage), or with .html a "
+                  "self-contained page with histograms, the 20 worst hexes and seconds per stage");
   sub->add_flag("-q,--quiet", o->quiet, "no progress or summary on stderr");
   return [o] {
     const auto start = std::chrono::steady_clock::now();
@@ -118,7 +122,12 @@ Action add_mesh_command(CLI::App& app) {
                        {{"scaled_jacobian", arrays.scaled_jacobian}, {"condition", arrays.condition}, {"region", region}},
                        {{"worst_corner_scaled_jacobian", worst_corner_per_node(r.mesh)}});
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!o->report.empty()) {
+    if (!o->report.empty() && io::lower_extension(o->report) == ".html") {
+      std::vector<std::pair<std::string, double>> seconds;
+      for (const auto& s : r.seconds) seconds.emplace_back(s.stage, s.seconds);
+      seconds.emplace_back("total", total);
+      io::write_html_report(o->report, o->input + " → " + o->output, r.mesh, q, arrays, 20, seconds);
+    } else if (!o->report.empty()) {
       const nlohmann::json j = report_json(o->input, o->output, r, q, total);
       io::write_atomically(o->report, [&](const std::filesystem::path& tmp) {
         std::ofstream out(tmp);

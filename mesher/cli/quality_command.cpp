@@ -1,5 +1,6 @@
 // `plaster quality MESH [--json]`: Knupp node-Jacobian quality of an existing hex mesh.
 #include "io/hex_mesh_io.h"
+#include "io/html_report.h"
 #include "io/report.h"
 #include "mesher/cli/commands.h"
 #include "mesher/core/quality.h"
@@ -17,6 +18,7 @@ Action add_quality_command(CLI::App& app) {
     std::string mesh;
     std::string output;
     std::string compare;
+    std::string html;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -26,6 +28,7 @@ Action add_quality_command(CLI::App& app) {
       "its 8 corners, 1 = ideal) and Knupp's corner condition number (3 = perfect corner).");
   sub->add_option("MESH", o->mesh, "hex mesh file (.vtu, .vtk)")->required();
   sub->add_flag("--json", o->json, "print one JSON object instead of a table");
+  sub->add_option("--html", o->html, "also write a self-contained HTML report (histograms, worst hexes)");
   sub->add_option("--compare", o->compare,
                   "a second hex mesh to rate next to the first (e.g. another mesher's on the same model)");
   sub->add_option("-o,--output", o->output,
@@ -33,6 +36,8 @@ Action add_quality_command(CLI::App& app) {
   return [o] {
     const io::HexMeshFile file = io::read_hex_mesh(o->mesh);
     const QualitySummary summary = summarize_quality(file.mesh);
+    if (!o->html.empty())
+      io::write_html_report(o->html, o->mesh, file.mesh, summary, hex_quality_arrays(file.mesh), 20);
     if (!o->output.empty()) {
       const HexQualityArrays q = hex_quality_arrays(file.mesh);
       io::write_hex_mesh(o->output, file.mesh,

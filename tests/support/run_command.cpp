@@ -43,6 +43,12 @@ std::filesystem::path scratch(const std::string& name) {
   return dir / name;
 }
 
+std::size_t count_substrings(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + needle.size())) ++n;
+  return n;
+}
+
 std::string source(const std::string& relative) {
   return std::string(PLASTER_SOURCE_DIR) + "/" + relative;
 }

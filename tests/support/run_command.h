@@ -20,6 +20,9 @@ std::string bin(const std::string& name);
 /// A path in this test process's scratch folder (created on first use) under the temp dir.
 std::filesystem::path scratch(const std::string& name);
 
+/// How often `needle` occurs in `text`.
+std::size_t count_substrings(const std::string& text, const std::string& needle);
+
 /// A path under the source tree, e.g. source("models/cube.stl").
 std::string source(const std::string& relative);
 
