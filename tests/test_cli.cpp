@@ -277,7 +277,7 @@ TEST(QualityCommand, HtmlReportIsSelfContainedAndListsTheWorstHexes) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(html);
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(std::count(page.begin(), page.end(), '\n') > 20, true);
+  EXPECT_GT(std::count(page.begin(), page.end(), '\n'), 20);
   for (const char* external : {"src=", "href=", "<link", "@import", "url("})
     EXPECT_EQ(page.find(external), std::string::npos) << external;
   EXPECT_EQ(test::count_substrings(page, "<svg"), 2u);
