@@ -250,33 +250,26 @@ void write_abaqus(const std::filesystem::path& tmp, const HexMesh& mesh) {
 void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid) {
   const std::string ext = lower_extension(path);
   write_atomically(path, [&](const std::filesystem::path& tmp) {
-    int ok;
+    int ok = 0;
     std::string messages;
+    // One VTK writer per format; `configure` sets its format-specific options.
+    const auto run = [&](auto writer, const auto& configure) {
+      VtkMessages capture(writer);
+      writer->SetFileName(tmp.c_str());
+      writer->SetInputData(grid);
+      configure(*writer);
+      ok = writer->Write();
+      messages = capture.text;
+    };
     if (ext == ".vtu") {
-      auto writer = Ptr<vtkXMLUnstructuredGridWriter>::New();
-      VtkMessages capture(writer);
-      writer->SetFileName(tmp.c_str());
-      writer->SetInputData(grid);
-      writer->SetDataModeToBinary();
-      writer->SetCompressorTypeToZLib();
-      ok = writer->Write();
-      messages = capture.text;
+      run(Ptr<vtkXMLUnstructuredGridWriter>::New(), [](vtkXMLUnstructuredGridWriter& w) {
+        w.SetDataModeToBinary();
+        w.SetCompressorTypeToZLib();
+      });
     } else if (ext == ".vtk") {
-      auto writer = Ptr<vtkUnstructuredGridWriter>::New();
-      VtkMessages capture(writer);
-      writer->SetFileName(tmp.c_str());
-      writer->SetInputData(grid);
-      writer->SetFileTypeToBinary();
-      ok = writer->Write();
-      messages = capture.text;
+      run(Ptr<vtkUnstructuredGridWriter>::New(), [](vtkUnstructuredGridWriter& w) { w.SetFileTypeToBinary(); });
     } else {
-      auto writer = Ptr<vtkExodusIIWriter>::New();
-      VtkMessages capture(writer);
-      writer->SetFileName(tmp.c_str());
-      writer->SetInputData(grid);
-      writer->WriteAllTimeStepsOff();
-      ok = writer->Write();
-      messages = capture.text;
+      run(Ptr<vtkExodusIIWriter>::New(), [](vtkExodusIIWriter& w) { w.WriteAllTimeStepsOff(); });
     }
     if (!ok || !messages.empty())
       throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(),
