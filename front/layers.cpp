@@ -212,52 +212,51 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
   const bool automatic = options.max_layers < 0;
   const int limit = automatic ? options.automatic_limit : options.max_layers;
 
-  // A layer candidate: the mesh with the layer added, and its inner front.
+  // A layer candidate: the mesh with the layer added, its inner front, and what is wrong with it.
+  // Each layer is built and judged once: the automatic mode's look-ahead (does one more layer
+  // leave room for the core?) is the next iteration's candidate.
   struct Candidate {
     std::vector<Vec3> points;
     std::vector<Hex> hexes;
     Front front;
+    std::string poor;       ///< why the layer's hexes are not acceptable, or empty
+    std::string collision;  ///< why its front would collide, or empty
+    bool ok() const { return poor.empty() && collision.empty(); }
+    const std::string& reason() const { return poor.empty() ? collision : poor; }
   };
-  // `probe`: only ask whether the fronts would collide (room for the core), not about quality.
-  const auto try_layer = [&](const std::vector<Vec3>& points, const std::vector<Hex>& hexes,
-                             const Front& from, std::string& reason, bool probe) -> std::optional<Candidate> {
-    Candidate c{points, hexes, {}};
+  const auto build_layer = [&](const std::vector<Vec3>& points, const std::vector<Hex>& hexes,
+                               const Front& from) {
+    Candidate c{points, hexes, {}, {}, {}};
     c.front = advance_layer(from, c.points, c.hexes, options);
     const HexMesh layer{c.points, {c.hexes.begin() + hexes.size(), c.hexes.end()}};
     const QualitySummary q = summarize_quality(layer);
-    if (!probe && q.inverted) {
-      reason = std::to_string(q.inverted) + " hexes of the layer would be inverted";
-      return std::nullopt;
-    }
-    if (!probe && q.min_scaled_jacobian < options.min_scaled_jacobian) {
-      reason = "a hex of the layer would have scaled Jacobian below " +
-               std::to_string(options.min_scaled_jacobian);
-      return std::nullopt;
-    }
+    if (q.inverted)
+      c.poor = std::to_string(q.inverted) + " hexes of the layer would be inverted";
+    else if (q.min_scaled_jacobian < options.min_scaled_jacobian)
+      c.poor = "a hex of the layer would have scaled Jacobian below " + std::to_string(options.min_scaled_jacobian);
     const SurfaceMesh inner = front_surface(c.front, c.points), outer = front_surface(from, c.points);
-    if (count_self_intersections(inner) > 0) {
-      reason = "the fronts would collide (the new front self-intersects)";
-      return std::nullopt;
-    }
-    if (surfaces_intersect(inner, outer)) {
-      reason = "the new front would cross the previous one";
-      return std::nullopt;
-    }
+    if (count_self_intersections(inner) > 0)
+      c.collision = "the fronts would collide (the new front self-intersects)";
+    else if (surfaces_intersect(inner, outer))
+      c.collision = "the new front would cross the previous one";
     return c;
   };
 
-  std::string reason;
-  std::optional<Candidate> next =
-      limit > 0 ? try_layer(out.mesh.points, out.mesh.hexes, out.inner, reason, false) : std::nullopt;
-  if (limit <= 0) reason = "no layers requested";
+  std::string reason = "no layers requested";
+  std::optional<Candidate> next;
+  if (limit > 0) next = build_layer(out.mesh.points, out.mesh.hexes, out.inner);
   for (int layer = 1; next && layer <= limit; ++layer) {
-    // Automatic mode keeps room for the core: a further layer must not make the fronts collide.
-    if (automatic && !try_layer(next->points, next->hexes, next->front, reason, true)) {
-      reason = "no room for the core after one more layer: " + reason;
+    if (!next->ok()) {
+      reason = next->reason();
       break;
     }
     std::optional<Candidate> after;
-    if (layer < limit) after = try_layer(next->points, next->hexes, next->front, reason, false);
+    if (automatic || layer < limit) after = build_layer(next->points, next->hexes, next->front);
+    // Automatic mode keeps room for the core: a further layer must not make the fronts collide.
+    if (automatic && !after->collision.empty()) {
+      reason = "no room for the core after one more layer: " + after->collision;
+      break;
+    }
     out.hexes_per_layer.push_back(next->hexes.size() - out.mesh.hexes.size());
     out.hex_layer.resize(next->hexes.size(), layer);
     out.mesh.points = std::move(next->points);

@@ -217,19 +217,26 @@ int pairing_energies(const ReferenceCell& a, const ReferenceCell& b, const FaceP
 PairMerge merge_hex_pair(const HexPoints& a, const HexPoints& b, const MergeOptions& options) {
   PairMerge m;
   m.merged_a = a, m.merged_b = b;
-  const auto ref_a = make_reference_cell(a), ref_b = make_reference_cell(b);
+  auto ref_a = make_reference_cell(a), ref_b = make_reference_cell(b);
   if (!ref_a || !ref_b) return m;
+  // Moved into the vector the optimiser takes, once: a ReferenceCell is 1.7 kB and this is the
+  // benchmark's hot path.
+  std::vector<ReferenceCell> references;
+  references.reserve(2);
+  references.push_back(std::move(*ref_a));
+  references.push_back(std::move(*ref_b));
+  const ReferenceCell &reference_a = references[0], &reference_b = references[1];
 
   // Step 1: faces. Step 2: the least-energy pairing (see pairing_energies).
   m.faces = choose_faces(a, b);
-  m.pairing = pairing_energies(*ref_a, *ref_b, m.faces, options.c1, m.pairing_energies);
+  m.pairing = pairing_energies(reference_a, reference_b, m.faces, options.c1, m.pairing_energies);
   if (m.pairing < 0) {
     std::array<double, 24> energies;
     double best = kMaxEnergy;
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) {
         const FacePair faces{i, j, FaceChoice::all_face_pairs};
-        const int p = pairing_energies(*ref_a, *ref_b, faces, options.c1, energies);
+        const int p = pairing_energies(reference_a, reference_b, faces, options.c1, energies);
         if (p >= 0 && energies[p] < best)
           best = energies[p], m.faces = faces, m.pairing = p, m.pairing_energies = energies;
       }
@@ -256,7 +263,6 @@ PairMerge merge_hex_pair(const HexPoints& a, const HexPoints& b, const MergeOpti
   for (int i = 0; i < 8; ++i)
     if (!b_merged[i]) points[next] = b.col(i), cell_b[i] = next++;
   const std::vector<Hex> cells = {Hex{0, 1, 2, 3, 4, 5, 6, 7}, cell_b};
-  const std::vector<ReferenceCell> references = {*ref_a, *ref_b};
   const std::vector<int> free_nodes(fa.begin(), fa.end());
   m.cg = optimise_nodes(points, cells, references, free_nodes, options);
 

@@ -36,6 +36,17 @@ long euler_characteristic(const SurfaceMesh& m) {
          static_cast<long>(m.n_faces());
 }
 
+// The message of the InputError that `read` throws, or "no InputError".
+template <class Read>
+std::string input_error(const Read& read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
 bool is_closed(const SurfaceMesh& m) {
   for (auto h : m.halfedges())
     if (m.is_boundary(h)) return false;
@@ -97,14 +108,7 @@ TEST(HexMeshIo, OtherCellTypesAreCountedNotDropped) {
 }
 
 TEST(HexMeshIo, ReadErrorsNameTheDefect) {
-  const auto message = [](const fs::path& p) {
-    try {
-      io::read_hex_mesh(p);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no InputError");
-  };
+  const auto message = [](const fs::path& p) { return input_error([&] { io::read_hex_mesh(p); }); };
   EXPECT_NE(message(test::scratch("missing.vtu")).find("no such file"), std::string::npos);
   write_text(test::scratch("empty.vtu"), "");
   EXPECT_NE(message(test::scratch("empty.vtu")).find("empty file"), std::string::npos);
@@ -184,14 +188,7 @@ TEST(SurfaceIo, WriteThenReadKeepsTheSurface) {
 }
 
 TEST(SurfaceIo, ReadErrorsNameTheDefect) {
-  const auto message = [](const fs::path& p) {
-    try {
-      io::read_surface(p);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no InputError");
-  };
+  const auto message = [](const fs::path& p) { return input_error([&] { io::read_surface(p); }); };
   EXPECT_NE(message(test::scratch("missing.stl")).find("no such file"), std::string::npos);
   write_text(test::scratch("empty.stl"), "");
   EXPECT_NE(message(test::scratch("empty.stl")).find("empty file"), std::string::npos);

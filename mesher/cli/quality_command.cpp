@@ -36,10 +36,10 @@ Action add_quality_command(CLI::App& app) {
   return [o] {
     const io::HexMeshFile file = io::read_hex_mesh(o->mesh);
     const QualitySummary summary = summarize_quality(file.mesh);
-    if (!o->html.empty())
-      io::write_html_report(o->html, o->mesh, file.mesh, summary, hex_quality_arrays(file.mesh), 20);
+    const HexQualityArrays q =
+        o->html.empty() && o->output.empty() ? HexQualityArrays{} : hex_quality_arrays(file.mesh);
+    if (!o->html.empty()) io::write_html_report(o->html, o->mesh, file.mesh, summary, q, 20);
     if (!o->output.empty()) {
-      const HexQualityArrays q = hex_quality_arrays(file.mesh);
       io::write_hex_mesh(o->output, file.mesh,
                          {{"scaled_jacobian", q.scaled_jacobian}, {"condition", q.condition}});
     }
