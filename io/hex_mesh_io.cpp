@@ -4,6 +4,7 @@
 #include "io/atomic_file.h"
 #include "io/file_names.h"
 #include "mesher/core/error.h"
+#include "mesher/core/hex_faces.h"
 
 #include <fmt/format.h>
 #include <vtkCallbackCommand.h>
@@ -13,6 +14,9 @@
 #include <vtkDoubleArray.h>
 #include <vtkExodusIIWriter.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
@@ -247,7 +251,67 @@ void write_abaqus(const std::filesystem::path& tmp, const HexMesh& mesh) {
   if (!out) throw std::runtime_error("write failed");
 }
 
-void write_grid(const std::filesystem::path& path, vtkUnstructuredGrid* grid) {
+// Exodus II input for VTK's writer: the grid as one element block plus the boundary as side set 1
+// (every boundary face as element + side) and node set 1 (every boundary node), in the
+// multiblock layout vtkExodusIIReader produces and vtkExodusIIWriter turns back into sets:
+// "Side Sets"/"Node Sets" children named "… ID: n", elements and nodes named by 1-based global ids.
+Ptr<vtkMultiBlockDataSet> exodus_blocks(const HexMesh& mesh, Ptr<vtkUnstructuredGrid> grid) {
+  const auto global_ids = [](std::size_t n) {
+    auto ids = Ptr<vtkIdTypeArray>::New();
+    ids->SetNumberOfValues(static_cast<vtkIdType>(n));
+    for (std::size_t i = 0; i < n; ++i) ids->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i + 1));
+    return ids;
+  };
+  auto element_ids = global_ids(mesh.hexes.size()), node_ids = global_ids(mesh.points.size());
+  element_ids->SetName("GlobalElementId");
+  node_ids->SetName("GlobalNodeId");
+  grid->GetCellData()->SetGlobalIds(element_ids);
+  grid->GetPointData()->SetGlobalIds(node_ids);
+
+  const std::vector<FaceUse> boundary = boundary_faces(mesh);
+  auto sides = Ptr<vtkUnstructuredGrid>::New();
+  sides->SetPoints(grid->GetPoints());
+  auto source_element = Ptr<vtkIdTypeArray>::New(), source_side_ids = Ptr<vtkIdTypeArray>::New();
+  auto source_side = Ptr<vtkIntArray>::New();
+  source_element->SetName("SourceElementId");  // 0-based hex index
+  source_side->SetName("SourceElementSide");   // VTK hex face index, which kHexFaces follows
+  sides->Allocate(static_cast<vtkIdType>(boundary.size()));
+  std::vector<char> on_boundary(mesh.points.size(), 0);
+  for (const FaceUse& f : boundary) {
+    const vtkIdType quad[4] = {f.oriented[0], f.oriented[1], f.oriented[2], f.oriented[3]};
+    sides->InsertNextCell(VTK_QUAD, 4, quad);
+    source_element->InsertNextValue(f.hex);
+    source_side->InsertNextValue(f.face);
+    for (int v : f.oriented) on_boundary[v] = 1;
+  }
+  sides->GetCellData()->AddArray(source_element);
+  sides->GetCellData()->AddArray(source_side);
+
+  auto nodes = Ptr<vtkUnstructuredGrid>::New();
+  nodes->SetPoints(grid->GetPoints());
+  nodes->GetPointData()->AddArray(node_ids);
+  for (std::size_t v = 0; v < on_boundary.size(); ++v)
+    if (on_boundary[v]) {
+      const vtkIdType id = static_cast<vtkIdType>(v);
+      nodes->InsertNextCell(VTK_VERTEX, 1, &id);
+    }
+
+  const auto named = [](vtkMultiBlockDataSet* parent, unsigned index, vtkDataObject* child, const char* name) {
+    parent->SetBlock(index, child);
+    parent->GetMetaData(index)->Set(vtkCompositeDataSet::NAME(), name);
+  };
+  auto elements = Ptr<vtkMultiBlockDataSet>::New(), side_sets = Ptr<vtkMultiBlockDataSet>::New(),
+       node_sets = Ptr<vtkMultiBlockDataSet>::New(), root = Ptr<vtkMultiBlockDataSet>::New();
+  named(elements, 0, grid, "hexahedra");
+  named(side_sets, 0, sides, "boundary ID: 1");
+  named(node_sets, 0, nodes, "boundary ID: 1");
+  named(root, 0, elements, "Element Blocks");
+  named(root, 1, side_sets, "Side Sets");
+  named(root, 2, node_sets, "Node Sets");
+  return root;
+}
+
+void write_grid(const std::filesystem::path& path, vtkDataObject* grid) {
   const std::string ext = lower_extension(path);
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     int ok = 0;
@@ -293,7 +357,11 @@ void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
     return;
   }
   check_hex_mesh_extension(path);
-  write_grid(path, to_vtk_grid(mesh, cell_arrays, point_arrays));
+  auto grid = to_vtk_grid(mesh, cell_arrays, point_arrays);
+  if (ext == ".exo")
+    write_grid(path, exodus_blocks(mesh, grid));
+  else
+    write_grid(path, grid);
 }
 
 void check_hex_mesh_extension(const std::filesystem::path& path) {

@@ -31,7 +31,8 @@ struct NamedArray {
 
 /// Writes `mesh`, format by extension, atomically (temporary file, then rename): .vtu (binary,
 /// zlib-compressed) and .vtk (legacy binary) with the given cell and point arrays, .exo (Exodus II
-/// through VTK: one element block, the cell and point arrays as variables), .msh (Gmsh 4.1 ASCII,
+/// through VTK: one element block, the cell and point arrays as variables, the boundary faces as
+/// side set 1 and the boundary nodes as node set 1, both named "boundary ID: 1"), .msh (Gmsh 4.1 ASCII,
 /// 8-node hexahedra) and .inp (Abaqus, C3D8 elements). All use the VTK node order, which is also
 /// Gmsh's and Abaqus's for 8-node bricks.
 void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,

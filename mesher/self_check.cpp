@@ -2,6 +2,7 @@
 #include "mesher/self_check.h"
 
 #include "mesher/core/hex_element.h"
+#include "mesher/core/hex_faces.h"
 
 #include <fmt/format.h>
 
@@ -18,12 +19,6 @@ SelfCheck check_mesh(const HexMesh& mesh) {
     r.reason = std::move(reason);
     return r;
   };
-  // Every hex face as (sorted node ids, oriented ids); sorting brings the uses of a face together.
-  struct FaceUse {
-    std::array<int, 4> key, oriented;
-  };
-  std::vector<FaceUse> uses;
-  uses.reserve(6 * mesh.hexes.size());
   for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
     const Hex& h = mesh.hexes[c];
     if (std::set<int>(h.begin(), h.end()).size() != 8)
@@ -37,14 +32,8 @@ SelfCheck check_mesh(const HexMesh& mesh) {
         return fail(fmt::format("hex {} has a non-positive corner Jacobian at node {} ({:.6g}, {:.6g}, {:.6g})",
                                 c, h[k], x(0, k), x(1, k), x(2, k)));
     r.volume += hex_volume(x);
-    for (const auto& f : kHexFaces) {
-      FaceUse u{{}, {h[f[0]], h[f[1]], h[f[2]], h[f[3]]}};
-      u.key = u.oriented;
-      std::sort(u.key.begin(), u.key.end());
-      uses.push_back(u);
-    }
   }
-  std::sort(uses.begin(), uses.end(), [](const FaceUse& a, const FaceUse& b) { return a.key < b.key; });
+  const std::vector<FaceUse> uses = sorted_face_uses(mesh);
   // An oriented quad and its reverse as the same cyclic sequence read backwards.
   const auto opposite = [](const std::array<int, 4>& a, const std::array<int, 4>& b) {
     for (int s = 0; s < 4; ++s) {

@@ -51,6 +51,20 @@ TEST(Formats, EveryOutputFormatReadsBackWithTheSameMesh) {
   EXPECT_EQ(g.mesh.points.size(), expected.points.size());
 }
 
+TEST(Formats, ExodusCarriesTheBoundaryAsSideSetAndNodeSet) {
+  const fs::path out = test::scratch("lbracket.exo");
+  ASSERT_EQ(test::run_command(test::bin("plaster") + " mesh " + test::source("models/lbracket.stl") +
+                              " --size 2 -q -o " + out.string()).exit_code, 0);
+  const auto r = test::run_command("/usr/bin/python3 -W ignore " + test::source("tests/support/exodus_sets.py") +
+                                   " " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json sets = nlohmann::json::parse(r.out);
+  EXPECT_GT(sets["surface_quads"].get<int>(), 100);
+  EXPECT_EQ(sets["side_set_faces"], sets["surface_quads"]);
+  EXPECT_TRUE(sets["same_faces"].get<bool>()) << "side set faces differ from the mesh's external surface";
+  EXPECT_EQ(sets["node_set"], sets["surface_nodes"]);
+}
+
 TEST(Formats, UnknownOutputFormatIsRefusedBeforeMeshing) {
   const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/cube.stl") + " -o " +
                                    test::scratch("cube.xyz").string());

@@ -1,5 +1,7 @@
 // The mesher's self-check accepts a valid mesh and names each kind of broken one.
 #include "mesher/self_check.h"
+#include "mesher/core/hex_element.h"
+#include "mesher/core/hex_faces.h"
 #include "tests/support/random_hex.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +15,23 @@ TEST(SelfCheck, AcceptsAGridAndCountsItsFaces) {
   EXPECT_EQ(r.interior_faces, 20u);
   EXPECT_EQ(r.boundary_faces, 32u);
   EXPECT_NEAR(r.volume, 12.0, 1e-12);
+}
+
+TEST(HexFaces, BoundaryFacesOfAGridLieOnItsBox) {
+  const HexMesh m = test::grid_mesh(3, 2, 2);  // the box [0,3]×[0,2]×[0,2]
+  const std::vector<FaceUse> boundary = boundary_faces(m);
+  ASSERT_EQ(boundary.size(), 32u);
+  const Vec3 box(3, 2, 2);
+  for (const FaceUse& f : boundary) {
+    // Face 2a + s lies on ξ_a = ±1; on the box boundary its four nodes share coordinate a = 0 or max.
+    const int a = f.face / 2;
+    const double plane = f.face % 2 ? box(a) : 0.0;
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(f.oriented[k], m.hexes[f.hex][kHexFaces[f.face][k]]);
+      EXPECT_DOUBLE_EQ(m.points[f.oriented[k]](a), plane);
+    }
+  }
+  EXPECT_EQ(sorted_face_uses(m).size(), 6 * m.hexes.size());
 }
 
 TEST(SelfCheck, NamesEachDefect) {
