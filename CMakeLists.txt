@@ -2,6 +2,8 @@
 cmake_minimum_required(VERSION 3.20)
 project(plaster VERSION 0.1.0 LANGUAGES C CXX)  # C: VTK's find of HDF5/MPI needs it
 
+include(GNUInstallDirs)
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -46,6 +48,27 @@ add_subdirectory(io)            # plaster_io: surfaces and hex meshes in and out
 add_subdirectory(merge)         # plaster_merge: energy-based merge of hexes       (-> core)
 add_subdirectory(front)         # plaster_front: surface preparation, plastering   (-> merge, core)
 add_subdirectory(mesher)        # plaster_mesher + the CLI                   (-> front, io, core)
+
+# cmake --install: the CLI, the libraries, their headers (under include/plaster, same relative paths
+# as in the source tree) and a package config, so another project can find_package(plaster).
+include(CMakePackageConfigHelpers)
+foreach(stage core io merge front mesher)
+  set_target_properties(plaster_${stage} PROPERTIES EXPORT_NAME ${stage})
+endforeach()
+install(TARGETS plaster plaster_core plaster_io plaster_merge plaster_front plaster_mesher
+  EXPORT plasterTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY mesher io merge front DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/plaster
+  FILES_MATCHING PATTERN "*.h" PATTERN "cli" EXCLUDE)
+set(PLASTER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/plaster)
+install(EXPORT plasterTargets NAMESPACE plaster:: DESTINATION ${PLASTER_CMAKE_DIR})
+configure_package_config_file(cmake/plasterConfig.cmake.in ${CMAKE_BINARY_DIR}/plasterConfig.cmake
+  INSTALL_DESTINATION ${PLASTER_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/plasterConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/plasterConfig.cmake ${CMAKE_BINARY_DIR}/plasterConfigVersion.cmake
+  DESTINATION ${PLASTER_CMAKE_DIR})
 
 if(PLASTER_BUILD_TESTS OR PLASTER_BUILD_BENCH)
   add_subdirectory(tests/support)

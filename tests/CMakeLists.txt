@@ -17,3 +17,9 @@ target_link_libraries(plaster_tests PRIVATE plaster_test_support plaster_mesher 
   GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
 add_dependencies(plaster_tests plaster)
 gtest_discover_tests(plaster_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# cmake --install and find_package(plaster) from another project (tests/install/example).
+add_test(NAME Install.FindPackageFromAnotherProject
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install_scratch)
+set_tests_properties(Install.FindPackageFromAnotherProject PROPERTIES TIMEOUT 600)
