@@ -1,11 +1,10 @@
 // The whole mesher (see mesh_pipeline.h).
 #include "mesher/mesh_pipeline.h"
 
-#include "mesher/core/hex_element.h"
+#include "mesher/core/error.h"
+#include "mesher/core/hex_faces.h"
 
 #include <fmt/format.h>
-
-#include "mesher/core/error.h"
 
 #include <chrono>
 #include <cmath>
@@ -33,15 +32,6 @@ double diagonal(const SurfaceMesh& m) {
 
 // The boundary quads of a hex mesh as a triangle surface (each quad split along a diagonal).
 SurfaceMesh boundary_surface(const HexMesh& mesh) {
-  std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> faces;
-  for (const Hex& h : mesh.hexes)
-    for (const auto& f : kHexFaces) {
-      std::array<int, 4> q = {h[f[0]], h[f[1]], h[f[2]], h[f[3]]}, s = q;
-      std::sort(s.begin(), s.end());
-      auto& entry = faces[s];
-      ++entry.first;
-      entry.second = q;
-    }
   SurfaceMesh m;
   std::map<int, SurfaceMesh::VertexHandle> handle;
   const auto vertex = [&](int v) {
@@ -49,9 +39,8 @@ SurfaceMesh boundary_surface(const HexMesh& mesh) {
     if (inserted) it->second = m.add_vertex({mesh.points[v].x(), mesh.points[v].y(), mesh.points[v].z()});
     return it->second;
   };
-  for (const auto& [key, entry] : faces) {
-    if (entry.first != 1) continue;
-    const auto& q = entry.second;
+  for (const FaceUse& f : boundary_faces(mesh)) {
+    const auto& q = f.oriented;
     m.add_face(vertex(q[0]), vertex(q[1]), vertex(q[2]));
     m.add_face(vertex(q[0]), vertex(q[2]), vertex(q[3]));
   }
@@ -60,7 +49,7 @@ SurfaceMesh boundary_surface(const HexMesh& mesh) {
 }  // namespace
 
 MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
-                        const std::function<void(const std::string&)>& progress) {
+                        const Progress& progress) {
   MeshResult r;
   auto clock = std::chrono::steady_clock::now();
   const auto stage = [&](const std::string& next) {
@@ -69,7 +58,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     clock = now;
     if (!next.empty()) {
       r.seconds.push_back({next, 0});
-      if (progress) progress(next);
+      if (progress) progress(next, 0.0);
     }
   };
 
@@ -108,7 +97,9 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     stage("optimise");
     std::vector<char> fixed(r.mesh.points.size(), 0);
     std::fill(fixed.begin(), fixed.begin() + layers.surface_nodes, 1);  // surface nodes stay put
-    r.optimisation = optimise(r.mesh, fixed, options.optimise);
+    r.optimisation = optimise(r.mesh, fixed, options.optimise, [&](double f) {
+      if (progress) progress("optimise", f);
+    });
   }
 
   stage("check");

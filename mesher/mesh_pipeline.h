@@ -50,8 +50,10 @@ struct MeshResult {
 /// Meshes a closed surface. Every stage's failure throws (InputError for defects of the input,
 /// std::runtime_error otherwise); a mesh that fails the self-check, or whose boundary is farther
 /// than max(0.5% of the diagonal, 0.3 h) from the input, throws too — it is never returned.
-/// `progress(stage)` is called as each stage starts.
+/// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
+/// iterate (optimise), as they go with the fraction of the stage done.
+using Progress = std::function<void(const std::string& stage, double fraction)>;
 MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
-                        const std::function<void(const std::string&)>& progress = {});
+                        const Progress& progress = {});
 
 }  // namespace plaster::mesher

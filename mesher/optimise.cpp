@@ -55,7 +55,8 @@ Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, V
 }
 }  // namespace
 
-OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const OptimiseOptions& options) {
+OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const OptimiseOptions& options,
+                        const std::function<void(double)>& progress) {
   OptimiseResult r;
   const QualitySummary before = summarize_quality(mesh);
   r.min_scaled_jacobian_before = before.min_scaled_jacobian;
@@ -83,9 +84,13 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
         for (int v : mesh.hexes[c]) active[v] = !fixed[v];
     return active;
   };
+  const int total_sweeps = std::max(1, options.smoothing_sweeps + options.condition_sweeps);
+  int sweeps_done = 0;
   const auto run_sweeps = [&](int sweeps, const auto& try_move) {
     std::vector<char> active = initial_active();
-    for (int sweep = 0; sweep < sweeps; ++sweep) {
+    const int end = sweeps_done + sweeps;
+    for (int sweep = 0; sweep < sweeps; ++sweep, ++sweeps_done) {
+      if (progress) progress(static_cast<double>(sweeps_done) / total_sweeps);
       std::vector<char> next(mesh.points.size(), 0);
       std::size_t moved = 0;
       for (std::size_t v = 0; v < mesh.points.size(); ++v) {
@@ -98,6 +103,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
       if (moved == 0) break;
       active = std::move(next);
     }
+    sweeps_done = end;  // a phase that converged early counts as done
   };
 
   // Phase 1: smart Laplacian smoothing towards the hex-edge neighbours' centroid.

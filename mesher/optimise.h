@@ -3,6 +3,7 @@
 
 #include "mesher/core/hex_mesh.h"
 
+#include <functional>
 #include <vector>
 
 namespace plaster::mesher {
@@ -23,7 +24,9 @@ struct OptimiseResult {
 /// descent of Σ κ² over the corners the node takes part in (analytic gradient, backtracking).
 /// A move is kept only if that local objective drops and the minimum scaled Jacobian of the
 /// hexes around the node does not: the mesh's minimum scaled Jacobian can only rise, and no
-/// corner can invert (κ² is a barrier at det A → 0).
-OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const OptimiseOptions& options = {});
+/// corner can invert (κ² is a barrier at det A → 0). `progress(f)` is told the fraction f of the
+/// sweeps done after each sweep.
+OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const OptimiseOptions& options = {},
+                        const std::function<void(double)>& progress = {});
 
 }  // namespace plaster::mesher

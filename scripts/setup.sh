@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config python3
   libeigen3-dev libopenmesh-dev libtet1.5-dev libvtk9-dev libgtest-dev
-  libcli11-dev nlohmann-json3-dev libfmt-dev libcgal-dev libgmp-dev libmpfr-dev gmsh python3-meshio)
+  libcli11-dev nlohmann-json3-dev libfmt-dev libcgal-dev libgmp-dev libmpfr-dev gmsh python3-meshio python3-vtk9 bsdutils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

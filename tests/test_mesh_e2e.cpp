@@ -150,3 +150,22 @@ TEST(MeshCommand, ShellOnlyWritesTheLayers) {
   // A shell: outer and inner boundary, so its enclosed volume is the layers' volume.
   EXPECT_NEAR(j["volume"].get<double>(), ind.volume, 1e-9 * ind.volume);
 }
+
+TEST(MeshCommand, ProgressOnATerminalOnlyAndNotWithQuiet) {
+  const std::string mesh = test::bin("plaster") + " mesh " + test::source("models/torus.stl") + " --size 1.5 -o ";
+  // Not a terminal (a pipe): only the one-line summary.
+  const auto piped = test::run_command(mesh + test::scratch("progress_pipe.vtu").string());
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.err.find("optimise"), std::string::npos) << piped.err;
+  // A terminal (util-linux `script` gives the command a pseudo-terminal): stage, percent, seconds.
+  const auto tty = test::run_command("script -qec '" + mesh + test::scratch("progress_tty.vtu").string() +
+                                     "' /dev/null");
+  ASSERT_EQ(tty.exit_code, 0) << tty.out;
+  for (const char* stage : {"surface", "layers", "core", "optimise", "check"})
+    EXPECT_NE(tty.out.find(std::string("plaster: ") + stage), std::string::npos) << stage << "\n" << tty.out;
+  EXPECT_NE(tty.out.find("optimise    50%"), std::string::npos) << tty.out;
+  const auto quiet = test::run_command("script -qec '" + mesh + test::scratch("progress_quiet.vtu").string() +
+                                       " -q' /dev/null");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.out;
+  EXPECT_EQ(quiet.out.find("plaster:"), std::string::npos) << quiet.out;
+}

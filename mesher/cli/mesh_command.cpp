@@ -106,9 +106,9 @@ Action add_mesh_command(CLI::App& app) {
   return [o] {
     const auto start = std::chrono::steady_clock::now();
     const bool show = !o->quiet && isatty(fileno(stderr));
-    const auto progress = [&](const std::string& stage) {
+    const auto progress = [&](const std::string& stage, double fraction) {
       if (show)
-        fmt::print(stderr, "\rplaster: {:<10} {:6.1f} s", stage,
+        fmt::print(stderr, "\rplaster: {:<10} {:3.0f}% {:7.1f} s", stage, 100 * fraction,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     };
     io::check_hex_mesh_extension(o->output);
