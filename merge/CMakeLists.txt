@@ -3,3 +3,8 @@ add_library(plaster_merge
   conjugate_gradient.cpp
   merge.cpp)
 target_link_libraries(plaster_merge PUBLIC plaster_core)
+# GaussLanes (8-double vectors) are passed by value only between functions internal to
+# strain_energy.cpp, so GCC's note that their ABI differs without AVX-512 does not apply.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(plaster_merge PRIVATE -Wno-psabi)
+endif()

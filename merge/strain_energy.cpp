@@ -3,6 +3,7 @@
 
 #include "mesher/core/hex_element.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -19,36 +20,91 @@ std::optional<ReferenceCell> make_reference_cell(const HexPoints& X) {
     if (!(det > 0)) return std::nullopt;
     const Eigen::Matrix<double, 8, 3> G = dn * J.inverse();  // row i = (∂N_i/∂X)ᵀ
     for (int i = 0; i < 8; ++i)
-      for (int b = 0; b < 3; ++b) ref.gradients[i][b](g) = G(i, b);
-    ref.weights(g) = det;
+      for (int b = 0; b < 3; ++b) ref.gradients[i][b][g] = G(i, b);
+    ref.weights[g] = det;
   }
   return ref;
 }
 
+namespace {
+// The neighbours kHexCornerNeighbours[c][k] of every corner c at once: lane c of the result holds
+// lane kHexCornerNeighbours[c][k] of v.
+GaussLanes neighbour0(GaussLanes v) { return __builtin_shufflevector(v, v, 1, 2, 3, 0, 7, 4, 5, 6); }
+GaussLanes neighbour1(GaussLanes v) { return __builtin_shufflevector(v, v, 3, 0, 1, 2, 5, 6, 7, 4); }
+GaussLanes neighbour2(GaussLanes v) { return __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3); }
+
+GaussLanes broadcast(double v) { return GaussLanes{} + v; }
+
+double sum(GaussLanes v) {
+  const auto h = __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3) + v;
+  const auto q = __builtin_shufflevector(h, h, 2, 3, 0, 1, 2, 3, 0, 1) + h;
+  return q[0] + q[1];
+}
+
+bool all_positive(GaussLanes v) {
+  bool positive = true;
+  for (int g = 0; g < 8; ++g) positive &= v[g] > 0;
+  return positive;
+}
+
+// The lane sums of 8 vectors at once (a transpose-and-add tree): lane k of the result is
+// sum(v[k]). Replaces 8 horizontal sums by 7 adds and 14 shuffles.
+GaussLanes lane_sums(const GaussLanes (&v)[8]) {
+  GaussLanes r[4], s[2];
+  for (int k = 0; k < 4; ++k)  // r[k]: lanes 0–3 partial sums of v[k], lanes 4–7 of v[k + 4]
+    r[k] = __builtin_shufflevector(v[k], v[k + 4], 0, 1, 2, 3, 8, 9, 10, 11) +
+           __builtin_shufflevector(v[k], v[k + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+  for (int k = 0; k < 2; ++k)  // s[k]: pairs of partial sums of v[k], v[k+2], v[k+4], v[k+6]
+    s[k] = __builtin_shufflevector(r[k], r[k + 2], 0, 1, 8, 9, 4, 5, 12, 13) +
+           __builtin_shufflevector(r[k], r[k + 2], 2, 3, 10, 11, 6, 7, 14, 15);
+  // s[0] holds v0 v2 v4 v6, s[1] holds v1 v3 v5 v7 (two lanes each): interleave the final adds.
+  return __builtin_shufflevector(s[0], s[1], 0, 8, 2, 10, 4, 12, 6, 14) +
+         __builtin_shufflevector(s[0], s[1], 1, 9, 3, 11, 5, 13, 7, 15);
+}
+}  // namespace
+
 bool corners_positive(const HexPoints& x) {
-  // Inlined corner_jacobian(x, c).determinant() > 0: this guard runs on every energy evaluation.
-  for (int c = 0; c < 8; ++c) {
-    const auto& n = kHexCornerNeighbours[c];
-    const Vec3 a = x.col(n[0]) - x.col(c), b = x.col(n[1]) - x.col(c), d = x.col(n[2]) - x.col(c);
-    if (!(a.dot(b.cross(d)) > 0)) return false;
+  // All 8 corner determinants at once, corner c in lane c: e_k = x_{n_k(c)} − x_c, det = e0·(e1×e2).
+  // This guard runs on every energy evaluation, so it is written for SIMD lanes.
+  // x is stored x0 y0 z0 x1 …: three 8-lane loads, de-interleaved into rows by shuffles.
+  GaussLanes m[3];
+  std::memcpy(m, x.data(), sizeof m);
+  const GaussLanes xy = __builtin_shufflevector(m[0], m[1], 0, 3, 6, 9, 12, 15, 1, 4);    // x0–x5 y0 y1
+  const GaussLanes yz = __builtin_shufflevector(m[0], m[1], 7, 10, 13, 2, 5, 8, 11, 14);  // y2–y4 z0–z4
+  const GaussLanes y5 = __builtin_shufflevector(xy, yz, 6, 7, 8, 9, 10, 0, 0, 0);         // y0–y4
+  const GaussLanes p[3] = {__builtin_shufflevector(xy, m[2], 0, 1, 2, 3, 4, 5, 10, 13),
+                       __builtin_shufflevector(y5, m[2], 0, 1, 2, 3, 4, 8, 11, 14),
+                       __builtin_shufflevector(yz, m[2], 3, 4, 5, 6, 7, 9, 12, 15)};
+  GaussLanes e0[3], e1[3], e2[3];
+  for (int a = 0; a < 3; ++a) {
+    e0[a] = neighbour0(p[a]) - p[a];
+    e1[a] = neighbour1(p[a]) - p[a];
+    e2[a] = neighbour2(p[a]) - p[a];
   }
-  return true;
+  const GaussLanes det = e0[0] * (e1[1] * e2[2] - e1[2] * e2[1]) + e0[1] * (e1[2] * e2[0] - e1[0] * e2[2]) +
+                     e0[2] * (e1[0] * e2[1] - e1[1] * e2[0]);
+  return all_positive(det);
 }
 
 namespace {
-// J^(−1/3) for J > 0 without libm (cbrt was a third of the CG time): the single-precision
-// exponent trick y₀ = bits⁻¹(K − bits(J)/3) (≤ 3.5% off; 32-bit lanes vectorise) refined by four
-// Newton steps y ← y (4 − J y³)/3, each squaring the relative error, to below 1e-16.
-GaussLanes inverse_cube_root(const GaussLanes& J) {
-  const Eigen::Array<float, 8, 1> j = J.max(1e-30).min(1e30).cast<float>();
-  alignas(64) std::int32_t bits[8];
-  std::memcpy(bits, j.data(), sizeof bits);
-  for (int g = 0; g < 8; ++g) bits[g] = 0x54a237fa - bits[g] / 3;
-  Eigen::Array<float, 8, 1> guess;
-  std::memcpy(guess.data(), bits, sizeof bits);
-  GaussLanes y = guess.cast<double>();
-  for (int k = 0; k < 4; ++k) y = y * (4.0 - J * y * y * y) * (1.0 / 3.0);
-  return y;
+// J^(−1/3) for J > 0 without libm (cbrt was a third of the CG time): the exponent trick on the
+// float bits, y₀ = bits⁻¹(K − bits(J)/3) (≤ 3.5% off), then Newton steps y ← y (4 − J y³)/3, each
+// about squaring the relative error: two in float lanes (to ~1e-6), two in double (to ≤ 1e-15,
+// checked from 1e-8 to 1e8).
+GaussLanes inverse_cube_root(GaussLanes J) {
+  using FloatLanes = float __attribute__((vector_size(32)));
+  using IntLanes = std::int32_t __attribute__((vector_size(32)));
+  const GaussLanes clamped = J < 1e-30 ? broadcast(1e-30) : (J > 1e30 ? broadcast(1e30) : J);
+  const FloatLanes j = __builtin_convertvector(clamped, FloatLanes);
+  IntLanes bits;
+  std::memcpy(&bits, &j, sizeof bits);
+  bits = 0x54a237fa - __builtin_convertvector(__builtin_convertvector(bits, FloatLanes) * (1.0f / 3.0f), IntLanes);
+  FloatLanes y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int k = 0; k < 2; ++k) y = y * (4.0f - j * y * y * y) * (1.0f / 3.0f);
+  GaussLanes z = __builtin_convertvector(y, GaussLanes);
+  for (int k = 0; k < 2; ++k) z = z * (4.0 - J * z * z * z) * (1.0 / 3.0);
+  return z;
 }
 }  // namespace
 
@@ -58,7 +114,7 @@ CellEnergy::CellEnergy(const ReferenceCell& ref, const HexPoints& x, const int* 
   std::array<bool, 8> is_moving{};
   for (int m = 0; m < n_moving; ++m) moving_[m] = moving[m], is_moving[moving[m]] = true;
   for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) fixed_part_[3 * a + b] = GaussLanes::Constant(a == b ? 1.0 : 0.0);
+    for (int b = 0; b < 3; ++b) fixed_part_[3 * a + b] = broadcast(a == b ? 1.0 : 0.0);
   for (int i = 0; i < 8; ++i) {
     if (is_moving[i]) continue;
     const Vec3 u = x.col(i) - ref.X.col(i);
@@ -83,25 +139,35 @@ double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient) const {
       F[2] * F[7] - F[1] * F[8], F[0] * F[8] - F[2] * F[6], F[1] * F[6] - F[0] * F[7],
       F[1] * F[5] - F[2] * F[4], F[2] * F[3] - F[0] * F[5], F[0] * F[4] - F[1] * F[3]};
   const GaussLanes J = F[0] * cof[0] + F[1] * cof[1] + F[2] * cof[2];
-  if (!(J > 0.0).all()) return kMaxEnergy;
+  if (!all_positive(J)) return kMaxEnergy;
   const GaussLanes r = inverse_cube_root(J);
   const GaussLanes j23 = r * r;  // J^(−2/3)
   GaussLanes trace = F[0] * F[0];
   for (int k = 1; k < 9; ++k) trace += F[k] * F[k];
-  const double U = c1_ * (ref_->weights * (j23 * trace - 3.0)).sum();
+  const double U = c1_ * sum(ref_->weights * (j23 * trace - 3.0));
   if constexpr (kWithGradient) {
     gradient->setZero();
     // w P_ab = w c1 J^(−2/3) (2 F_ab − ⅔ tr / J cof_ab), then ∂U/∂x_ka = Σ_g Σ_b w P_ab G_kb.
     const GaussLanes s = 2.0 * c1_ * ref_->weights * j23;
     const GaussLanes t = s * (trace / (3.0 * J));
+    // The per-Gauss-point terms of every (node, axis) entry, summed over the lanes 8 at a time.
+    const int n = 3 * n_moving_, padded = (n + 7) / 8 * 8;
+    GaussLanes terms[24];
     for (int a = 0; a < 3; ++a) {
-      std::array<GaussLanes, 3> wP;
+      GaussLanes wP[3];
       for (int b = 0; b < 3; ++b) wP[b] = s * F[3 * a + b] - t * cof[3 * a + b];
       for (int m = 0; m < n_moving_; ++m) {
         const auto& G = ref_->gradients[moving_[m]];
-        (*gradient)(a, moving_[m]) = (wP[0] * G[0] + wP[1] * G[1] + wP[2] * G[2]).sum();
+        terms[3 * m + a] = wP[0] * G[0] + wP[1] * G[1] + wP[2] * G[2];
       }
     }
+    for (int k = n; k < padded; ++k) terms[k] = GaussLanes{};
+    alignas(64) double sums[24];
+    for (int chunk = 0; chunk < padded; chunk += 8) {
+      const GaussLanes v = lane_sums(reinterpret_cast<const GaussLanes(&)[8]>(terms[chunk]));
+      std::memcpy(sums + chunk, &v, sizeof v);
+    }
+    for (int m = 0; m < n_moving_; ++m) gradient->col(moving_[m]) = Eigen::Map<const Vec3>(sums + 3 * m);
   }
   return U;
 }

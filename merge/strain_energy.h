@@ -12,8 +12,10 @@ namespace plaster::merge {
 /// The paper's MAX ENERGY: the energy of a configuration in which a cell is invalid.
 inline constexpr double kMaxEnergy = std::numeric_limits<double>::max();
 
-/// One value per 2×2×2 Gauss point, so the 8 points are evaluated together in SIMD lanes.
-using GaussLanes = Eigen::Array<double, 8, 1>;
+/// One value per 2×2×2 Gauss point (or per corner), so the 8 are evaluated together in SIMD
+/// lanes: a GCC/Clang vector, whose arithmetic is lane-wise and whose fixed lane permutations
+/// compile to single shuffles.
+using GaussLanes = double __attribute__((vector_size(64)));
 
 /// A cell's reference configuration X, precomputed: at each Gauss point g the shape-function
 /// gradients G_i = ∂N_i/∂X = J_ref⁻ᵀ ∂N_i/∂ξ and the quadrature weight det J_ref (Gauss weights 1).

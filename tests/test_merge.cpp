@@ -145,6 +145,22 @@ TEST(StrainEnergy, InvalidConfigurationsGetMaxEnergy) {
   EXPECT_FALSE(make_reference_cell(mirrored).has_value());
 }
 
+TEST(StrainEnergy, CornerGuardAgreesWithEachCornerJacobian) {
+  // corners_positive evaluates the 8 corners in SIMD lanes with fixed shuffles; compare it with
+  // the plain per-corner determinant on hexes distorted enough that about half have a bad corner.
+  std::mt19937 rng(7);
+  int positive = 0, negative = 0;
+  for (int n = 0; n < 4000; ++n) {
+    const HexPoints x = test::random_distorted_hex(rng, 0.45);
+    bool expected = true;
+    for (int c = 0; c < 8; ++c) expected &= corner_jacobian(x, c).determinant() > 0;
+    ASSERT_EQ(corners_positive(x), expected) << x;
+    (expected ? positive : negative)++;
+  }
+  EXPECT_GT(positive, 400);
+  EXPECT_GT(negative, 400);
+}
+
 TEST(FaceChoice, CentreLineSignalPicksTheFacingFaces) {
   const HexPoints a = unit_cube();
   EXPECT_EQ(choose_faces(a, unit_cube(Vec3(1.3, 0.1, 0))).face_a, 1);   // ξ = +1
