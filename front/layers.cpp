@@ -3,6 +3,7 @@
 
 #include "front/quad_front.h"
 #include "mesher/core/hex_element.h"
+#include "mesher/core/optimise.h"
 #include "mesher/core/quality.h"
 
 #include <algorithm>
@@ -228,6 +229,25 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
                                const Front& from) {
     Candidate c{points, hexes, {}, {}, {}};
     c.front = advance_layer(from, c.points, c.hexes, options);
+    // Smooth the new nodes against the fixed older ones before judging the layer: next to a
+    // sharp edge the offset of a thin boundary quad is a tall, slanted hex (scaled Jacobian
+    // ~0.07 on a CAD bracket) that moving its top nodes repairs (to ~0.2) — one bad spot would
+    // otherwise refuse the whole layer.
+    if (options.smooth_layers) {
+      HexMesh grown{std::move(c.points), std::move(c.hexes)};
+      std::vector<char> fixed(grown.points.size(), 1);
+      std::fill(fixed.begin() + static_cast<std::ptrdiff_t>(points.size()), fixed.end(), 0);
+      optimise(grown, fixed);
+      c.points = std::move(grown.points);
+      c.hexes = std::move(grown.hexes);
+      // The void fill splits the front's triangles at their mids and centres, so those go back
+      // to the edge midpoints and centroids of the smoothed corners.
+      for (std::size_t t = 0; t < c.front.corners.size(); ++t) {
+        const auto& k = c.front.corners[t];
+        for (int e = 0; e < 3; ++e) c.points[c.front.mids[t][e]] = 0.5 * (c.points[k[e]] + c.points[k[(e + 1) % 3]]);
+        c.points[c.front.centres[t]] = (c.points[k[0]] + c.points[k[1]] + c.points[k[2]]) / 3.0;
+      }
+    }
     const HexMesh layer{c.points, {c.hexes.begin() + hexes.size(), c.hexes.end()}};
     const QualitySummary q = summarize_quality(layer);
     if (q.inverted)

@@ -28,6 +28,7 @@ struct LayerOptions {
   /// features, where they are still better than the tet-split core that would replace them.
   double min_scaled_jacobian = 0.1;
   int relaxation_steps = 2;      ///< tangential relaxation sweeps of each new layer
+  bool smooth_layers = true;     ///< optimise each new layer's nodes (older nodes fixed) before judging it
 };
 
 /// Hex layers and the inner front they leave.

@@ -4,7 +4,6 @@ find_path(TETGEN_INCLUDE tetgen.h REQUIRED)
 
 add_library(plaster_mesher
   void_fill.cpp
-  optimise.cpp
   self_check.cpp
   mesh_pipeline.cpp)
 target_include_directories(plaster_mesher PRIVATE ${TETGEN_INCLUDE})

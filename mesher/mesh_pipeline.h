@@ -4,7 +4,7 @@
 #include "front/layers.h"
 #include "front/prepare_surface.h"
 #include "mesher/core/hex_mesh.h"
-#include "mesher/optimise.h"
+#include "mesher/core/optimise.h"
 #include "mesher/self_check.h"
 #include "mesher/void_fill.h"
 

@@ -1,6 +1,7 @@
 add_library(plaster_core
   hex_element.cpp
   hex_faces.cpp
+  optimise.cpp
   quality.cpp)
 target_include_directories(plaster_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/plaster>)

@@ -1,5 +1,5 @@
 // Smart smoothing and condition-number descent of hex meshes (see optimise.h).
-#include "mesher/optimise.h"
+#include "mesher/core/optimise.h"
 
 #include "mesher/core/hex_element.h"
 #include "mesher/core/quality.h"
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-namespace plaster::mesher {
+namespace plaster {
 
 namespace {
 // The 12 edges of a VTK hexahedron.
@@ -147,4 +147,4 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
   return r;
 }
 
-}  // namespace plaster::mesher
+}  // namespace plaster

@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-namespace plaster::mesher {
+namespace plaster {
 
 struct OptimiseOptions {
   int smoothing_sweeps = 4;     ///< Gauss–Seidel passes of smart Laplacian smoothing
@@ -29,4 +29,4 @@ struct OptimiseResult {
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const OptimiseOptions& options = {},
                         const std::function<void(double)>& progress = {});
 
-}  // namespace plaster::mesher
+}  // namespace plaster
