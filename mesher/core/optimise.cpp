@@ -5,6 +5,7 @@
 #include "mesher/core/quality.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -15,39 +16,65 @@ namespace {
 constexpr int kHexEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                                   {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
 
-// Quality of the corners that move with node v (v is the corner or one of its 3 edge
-// neighbours, in every hex around v): their minimum scaled Jacobian, Σκ and Σκ², and with
-// `gradient` ∂Σκ²/∂x_v, from ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for A = [x_j−x_i, x_k−x_i, x_l−x_i].
-// An inverted corner gives infinite sums.
+// For a hex node L, the 4 corners whose Jacobian moves with it: L's own corner (column −1,
+// every column changes) and the 3 corners that have L as edge neighbour nb[column].
+struct MovingCorner {
+  int corner, column;
+};
+const std::array<std::array<MovingCorner, 4>, 8> kMovingCorners = [] {
+  std::array<std::array<MovingCorner, 4>, 8> t{};
+  for (int l = 0; l < 8; ++l) {
+    int n = 0;
+    t[l][n++] = {l, -1};
+    for (int k = 0; k < 8; ++k)
+      for (int j = 0; j < 3; ++j)
+        if (kHexCornerNeighbours[k][j] == l) t[l][n++] = {k, j};
+  }
+  return t;
+}();
+
+// Quality of the corners that move with node v, in every hex around v: their minimum scaled
+// Jacobian, Σκ and Σκ², and with `gradient` ∂Σκ²/∂x_v, from
+// ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for A = [x_j−x_i, x_k−x_i, x_l−x_i]. Metrics come from the
+// cross products of A's columns (adj A), without inverting A. An inverted corner, or (for a trial
+// position) a corner below `reject_below` scaled Jacobian, ends the scan: infinite sums.
 struct Local {
   double min_sj = std::numeric_limits<double>::infinity();
   double kappa = 0, kappa2 = 0;
 };
 
-Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr) {
+Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr,
+                    double reject_below = -std::numeric_limits<double>::infinity()) {
   Local q;
+  const auto rejected = [&q] {
+    q.kappa = q.kappa2 = std::numeric_limits<double>::infinity();
+    return q;
+  };
   if (gradient) gradient->setZero();
   for (int c : hexes) {
     const Hex& h = mesh.hexes[c];
     const int local = static_cast<int>(std::find(h.begin(), h.end(), v) - h.begin());
-    for (int k = 0; k < 8; ++k) {
-      const auto& nb = kHexCornerNeighbours[k];
-      const int column = k == local ? -1 : nb[0] == local ? 0 : nb[1] == local ? 1 : nb[2] == local ? 2 : -2;
-      if (column == -2) continue;  // this corner does not move with v
-      Mat3 A;
-      for (int j = 0; j < 3; ++j) A.col(j) = mesh.points[h[nb[j]]] - mesh.points[h[k]];
-      q.min_sj = std::min(q.min_sj, corner_scaled_jacobian(A));
-      if (!(A.determinant() > 0)) {
-        q.kappa = q.kappa2 = std::numeric_limits<double>::infinity();
-        return q;
-      }
-      const Mat3 inv = A.inverse();
-      const double a2 = A.squaredNorm(), i2 = inv.squaredNorm();
+    for (const MovingCorner& m : kMovingCorners[local]) {
+      const auto& nb = kHexCornerNeighbours[m.corner];
+      const Vec3& o = mesh.points[h[m.corner]];
+      const Vec3 a = mesh.points[h[nb[0]]] - o, b = mesh.points[h[nb[1]]] - o, d = mesh.points[h[nb[2]]] - o;
+      const Vec3 bd = b.cross(d), da = d.cross(a), ab = a.cross(b);  // rows of adj A
+      const double det = a.dot(bd);
+      const double la = a.squaredNorm(), lb = b.squaredNorm(), ld = d.squaredNorm();
+      const double lengths = std::sqrt(la * lb * ld);
+      const double sj = lengths > 0 ? std::clamp(det / lengths, -1.0, 1.0) : 0.0;
+      q.min_sj = std::min(q.min_sj, sj);
+      if (!(det > 0) || sj < reject_below) return rejected();
+      const double a2 = la + lb + ld, i2 = (bd.squaredNorm() + da.squaredNorm() + ab.squaredNorm()) / (det * det);
       q.kappa += std::sqrt(a2 * i2);
       q.kappa2 += a2 * i2;
       if (!gradient) continue;
+      Mat3 A, inv;
+      A << a, b, d;
+      inv << bd.transpose(), da.transpose(), ab.transpose();
+      inv /= det;
       const Mat3 dA = 2.0 * i2 * A - 2.0 * a2 * inv.transpose() * inv * inv.transpose();
-      if (column >= 0) *gradient += dA.col(column);
+      if (m.column >= 0) *gradient += dA.col(m.column);
       else *gradient -= dA.rowwise().sum();
     }
   }
@@ -115,7 +142,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     const Vec3 start = mesh.points[v];
     for (double step : {1.0, 0.5, 0.25}) {
       mesh.points[v] = start + step * (centroid - start);
-      const Local q = local_quality(mesh, hexes_of[v], v);
+      const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
       if (q.min_sj >= old.min_sj && q.kappa < old.kappa) return true;
     }
     mesh.points[v] = start;
@@ -134,7 +161,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     double step = 0.1 * edge;
     for (int k = 0; k < 5; ++k, step *= 0.5) {
       mesh.points[v] = start + step * direction;
-      const Local q = local_quality(mesh, hexes_of[v], v);
+      const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
       if (q.kappa2 < old.kappa2 && q.min_sj >= old.min_sj) return true;
     }
     mesh.points[v] = start;
