@@ -111,6 +111,28 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
         for (int v : mesh.hexes[c]) active[v] = !fixed[v];
     return active;
   };
+  // Nodes coloured so that no two of one colour share a hex: a node's move reads only the nodes of
+  // its hexes, so the nodes of one colour move independently — in parallel, and with a result
+  // that does not depend on the number of threads (greedy colouring, in node order).
+  std::vector<std::vector<int>> by_colour;
+  {
+    std::vector<int> colour(mesh.points.size(), -1);
+    std::vector<int> seen_by;  // colour → last node that saw it among its hex neighbours
+    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+      if (fixed[v] || hexes_of[v].empty()) continue;
+      for (int c : hexes_of[v])
+        for (int w : mesh.hexes[c])
+          if (colour[w] >= 0) seen_by[colour[w]] = static_cast<int>(v);
+      int k = 0;
+      while (k < static_cast<int>(seen_by.size()) && seen_by[k] == static_cast<int>(v)) ++k;
+      if (k == static_cast<int>(seen_by.size())) {
+        seen_by.push_back(-1);
+        by_colour.emplace_back();
+      }
+      colour[v] = k;
+      by_colour[k].push_back(static_cast<int>(v));
+    }
+  }
   const int total_sweeps = std::max(1, options.smoothing_sweeps + options.condition_sweeps);
   int sweeps_done = 0;
   const auto run_sweeps = [&](int sweeps, const auto& try_move) {
@@ -118,11 +140,18 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     const int end = sweeps_done + sweeps;
     for (int sweep = 0; sweep < sweeps; ++sweep, ++sweeps_done) {
       if (progress) progress(static_cast<double>(sweeps_done) / total_sweeps);
-      std::vector<char> next(mesh.points.size(), 0);
+      std::vector<char> next(mesh.points.size(), 0), moved_now(mesh.points.size(), 0);
       std::size_t moved = 0;
+      for (const std::vector<int>& nodes : by_colour) {
+        const auto count = static_cast<std::ptrdiff_t>(nodes.size());
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : moved)
+        for (std::ptrdiff_t i = 0; i < count; ++i) {
+          const int v = nodes[i];
+          if (active[v] && try_move(v)) moved_now[v] = 1, ++moved;
+        }
+      }
       for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-        if (!active[v] || hexes_of[v].empty() || !try_move(static_cast<int>(v))) continue;
-        ++moved;
+        if (!moved_now[v]) continue;
         next[v] = 1;
         for (int n : neighbours[v]) next[n] = !fixed[n];
       }
