@@ -22,7 +22,7 @@ struct Front {
 
 struct LayerOptions {
   int max_layers = -1;           ///< −1: automatic (until a stop condition), else at most this many
-  int automatic_limit = 8;       ///< cap of the automatic mode
+  int automatic_limit = 12;      ///< cap of the automatic mode
   double thickness_ratio = 0.4;  ///< layer thickness / local front edge length
   /// A layer with a worse hex is not added (the front stops). 0.2 lets layers form along sharp
   /// features, where they are still better than the tet-split core that would replace them.

@@ -113,7 +113,9 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
   };
   // Nodes coloured so that no two of one colour share a hex: a node's move reads only the nodes of
   // its hexes, so the nodes of one colour move independently — in parallel, and with a result
-  // that does not depend on the number of threads (greedy colouring, in node order).
+  // that does not depend on the number of threads (greedy colouring, in node order). Colours of
+  // few nodes run serially: there a parallel region costs more than it saves, and a lot more when
+  // other processes share the cores (spinning OpenMP threads).
   std::vector<std::vector<int>> by_colour;
   {
     std::vector<int> colour(mesh.points.size(), -1);
@@ -144,7 +146,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
       std::size_t moved = 0;
       for (const std::vector<int>& nodes : by_colour) {
         const auto count = static_cast<std::ptrdiff_t>(nodes.size());
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : moved)
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : moved) if (count >= 1024)
         for (std::ptrdiff_t i = 0; i < count; ++i) {
           const int v = nodes[i];
           if (active[v] && try_move(v)) moved_now[v] = 1, ++moved;
