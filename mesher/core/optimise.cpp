@@ -104,10 +104,10 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
   }
   // Only nodes of hexes worth improving are visited at first (good layer hexes have SJ ≈ 0.8);
   // a node that moves re-activates its neighbours, one that cannot move rests.
-  const auto initial_active = [&] {
+  const auto initial_active = [&](double below) {
     std::vector<char> active(mesh.points.size(), 0);
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
-      if (hex_scaled_jacobian(hex_points(mesh, c)) < 0.7)
+      if (hex_scaled_jacobian(hex_points(mesh, c)) < below)
         for (int v : mesh.hexes[c]) active[v] = !fixed[v];
     return active;
   };
@@ -135,10 +135,11 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
       by_colour[k].push_back(static_cast<int>(v));
     }
   }
-  const int total_sweeps = std::max(1, options.smoothing_sweeps + options.condition_sweeps);
+  const int total_sweeps =
+      std::max(1, options.smoothing_sweeps + options.condition_sweeps + options.worst_sweeps);
   int sweeps_done = 0;
-  const auto run_sweeps = [&](int sweeps, const auto& try_move) {
-    std::vector<char> active = initial_active();
+  const auto run_sweeps = [&](int sweeps, double active_below, const auto& try_move) {
+    std::vector<char> active = initial_active(active_below);
     const int end = sweeps_done + sweeps;
     for (int sweep = 0; sweep < sweeps; ++sweep, ++sweeps_done) {
       if (progress) progress(static_cast<double>(sweeps_done) / total_sweeps);
@@ -164,8 +165,13 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     sweeps_done = end;  // a phase that converged early counts as done
   };
 
+  const auto mean_edge = [&](int v) {
+    double edge = 0;
+    for (int n : neighbours[v]) edge += (mesh.points[n] - mesh.points[v]).norm();
+    return edge / static_cast<double>(neighbours[v].size());
+  };
   // Phase 1: smart Laplacian smoothing towards the hex-edge neighbours' centroid.
-  run_sweeps(options.smoothing_sweeps, [&](int v) {
+  run_sweeps(options.smoothing_sweeps, 0.7, [&](int v) {
     const Local old = local_quality(mesh, hexes_of[v], v);
     Vec3 centroid = Vec3::Zero();
     for (int n : neighbours[v]) centroid += mesh.points[n];
@@ -179,17 +185,43 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     mesh.points[v] = start;
     return false;
   });
-  // Phase 2: descent of Σκ² at each node; first step 10% of the local edge length, halved 4 times.
-  run_sweeps(options.condition_sweeps, [&](int v) {
+  // Phase 2: raise the worst corners. Around the nodes of hexes below worst_target, step along the
+  // central-difference gradient of the local minimum scaled Jacobian (the worst corner's, where
+  // one corner is the minimum); a step is kept only if that minimum rises.
+  run_sweeps(options.worst_sweeps, options.worst_target, [&](int v) {
+    const Local old = local_quality(mesh, hexes_of[v], v);
+    if (!(old.min_sj < options.worst_target)) return false;
+    const double edge = mean_edge(v), h = 1e-4 * edge;
+    const Vec3 start = mesh.points[v];
+    Vec3 g;
+    for (int a = 0; a < 3; ++a) {
+      mesh.points[v](a) = start(a) + h;
+      const double up = local_quality(mesh, hexes_of[v], v).min_sj;
+      mesh.points[v](a) = start(a) - h;
+      const double down = local_quality(mesh, hexes_of[v], v).min_sj;
+      mesh.points[v](a) = start(a);
+      g(a) = (up - down) / (2 * h);
+    }
+    if (!(g.squaredNorm() > 0)) return false;
+    const Vec3 direction = g.normalized();
+    double step = 0.05 * edge;
+    for (int k = 0; k < 5; ++k, step *= 0.5) {
+      mesh.points[v] = start + step * direction;
+      const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
+      if (q.min_sj > old.min_sj + 1e-9) return true;
+    }
+    mesh.points[v] = start;
+    return false;
+  });
+
+  // Phase 3 (never undoes phase 2: no move lowers a local minimum): descent of Σκ² at each node; first step 10% of the local edge length, halved 4 times.
+  run_sweeps(options.condition_sweeps, 0.7, [&](int v) {
     Vec3 g;
     const Local old = local_quality(mesh, hexes_of[v], v, &g);
     if (!std::isfinite(old.kappa2) || g.squaredNorm() == 0) return false;
-    double edge = 0;
-    for (int n : neighbours[v]) edge += (mesh.points[n] - mesh.points[v]).norm();
-    edge /= static_cast<double>(neighbours[v].size());
     const Vec3 start = mesh.points[v];
     const Vec3 direction = -g.normalized();
-    double step = 0.1 * edge;
+    double step = 0.1 * mean_edge(v);
     for (int k = 0; k < 5; ++k, step *= 0.5) {
       mesh.points[v] = start + step * direction;
       const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
@@ -198,7 +230,6 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     mesh.points[v] = start;
     return false;
   });
-
   const QualitySummary after = summarize_quality(mesh);
   r.min_scaled_jacobian_after = after.min_scaled_jacobian;
   r.mean_condition_after = after.mean_corner_condition;

@@ -11,6 +11,8 @@ namespace plaster {
 struct OptimiseOptions {
   int smoothing_sweeps = 4;     ///< Gauss–Seidel passes of smart Laplacian smoothing
   int condition_sweeps = 8;     ///< passes of per-node condition-number descent
+  int worst_sweeps = 8;         ///< passes raising the worst corners (local max–min ascent)
+  double worst_target = 0.3;    ///< … at the nodes of hexes with scaled Jacobian below this
 };
 
 struct OptimiseResult {
