@@ -210,6 +210,12 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
   Layers out;
   out.inner = make_front(surface, out.mesh.points, input);
   out.surface_nodes = out.mesh.points.size();
+  out.on_feature.assign(out.surface_nodes, 0);
+  for (std::size_t t = 0; t < out.inner.corners.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (out.inner.feature[t][k])
+        for (int v : {out.inner.corners[t][k], out.inner.corners[t][(k + 1) % 3], out.inner.mids[t][k]})
+          out.on_feature[v] = 1;
   const bool automatic = options.max_layers < 0;
   const int limit = automatic ? options.automatic_limit : options.max_layers;
 
@@ -235,9 +241,9 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     // otherwise refuse the whole layer.
     if (options.smooth_layers) {
       HexMesh grown{std::move(c.points), std::move(c.hexes)};
-      std::vector<char> fixed(grown.points.size(), 1);
-      std::fill(fixed.begin() + static_cast<std::ptrdiff_t>(points.size()), fixed.end(), 0);
-      optimise(grown, fixed);
+      std::vector<char> mobility(grown.points.size(), kFixed);
+      std::fill(mobility.begin() + static_cast<std::ptrdiff_t>(points.size()), mobility.end(), kFree);
+      optimise(grown, mobility);
       c.points = std::move(grown.points);
       c.hexes = std::move(grown.hexes);
       // The void fill splits the front's triangles at their mids and centres, so those go back

@@ -38,6 +38,7 @@ struct Layers {
   std::vector<std::size_t> hexes_per_layer;
   Front inner;                     ///< the innermost front (the surface itself with no layers)
   std::size_t surface_nodes = 0;   ///< points [0, surface_nodes) lie on the prepared surface
+  std::vector<char> on_feature;    ///< per surface node: 1 on a sharp feature curve (corner or mid)
   std::string stop_reason;         ///< why no further layer was added
 };
 

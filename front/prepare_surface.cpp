@@ -210,17 +210,29 @@ double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spa
   return PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(ma, mb, np, np);
 }
 
+struct SurfaceProjector::Tree {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<CgalMesh>;
+  CgalMesh mesh;
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree;
+  explicit Tree(const SurfaceMesh& triangles) : mesh(to_cgal(triangles)) {
+    tree.insert(faces(mesh).first, faces(mesh).second, mesh);
+    tree.build();
+    tree.accelerate_distance_queries();  // built now, so concurrent queries only read
+  }
+};
+
+SurfaceProjector::SurfaceProjector(const SurfaceMesh& triangles) : tree_(std::make_unique<Tree>(triangles)) {}
+SurfaceProjector::~SurfaceProjector() = default;
+
+Vec3 SurfaceProjector::closest_point(const Vec3& p) const {
+  const Point q = tree_->tree.closest_point(Point(p.x(), p.y(), p.z()));
+  return {q.x(), q.y(), q.z()};
+}
+
 void project_onto(const SurfaceMesh& triangles, std::vector<Vec3>& points, std::size_t first,
                   std::size_t last) {
-  const CgalMesh m = to_cgal(triangles);
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<CgalMesh>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  Tree tree(faces(m).first, faces(m).second, m);
-  tree.accelerate_distance_queries();
-  for (std::size_t i = first; i < last; ++i) {
-    const Point p = tree.closest_point(Point(points[i].x(), points[i].y(), points[i].z()));
-    points[i] = Vec3(p.x(), p.y(), p.z());
-  }
+  const SurfaceProjector projector(triangles);
+  for (std::size_t i = first; i < last; ++i) points[i] = projector.closest_point(points[i]);
 }
 
 std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle) {

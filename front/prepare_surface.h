@@ -5,6 +5,7 @@
 #include "mesher/core/hex_mesh.h"
 #include "mesher/core/surface_mesh.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,19 @@ bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b);
 /// Symmetric (two-sided) distance between two triangle surfaces, sampled on both (CGAL's
 /// approximate Hausdorff distance with the given sample spacing).
 double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing);
+
+/// Closest points on a triangle surface for many queries: a CGAL AABB tree built once (with its
+/// distance-query accelerator), so concurrent queries are safe.
+class SurfaceProjector {
+ public:
+  explicit SurfaceProjector(const SurfaceMesh& triangles);
+  ~SurfaceProjector();
+  Vec3 closest_point(const Vec3& p) const;
+
+ private:
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
 
 /// Moves points[first, last) to their closest points on a triangle surface (CGAL AABB tree).
 void project_onto(const SurfaceMesh& triangles, std::vector<Vec3>& points, std::size_t first,

@@ -95,11 +95,15 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
                                    "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
 
     stage("optimise");
-    std::vector<char> fixed(r.mesh.points.size(), 0);
-    std::fill(fixed.begin(), fixed.begin() + layers.surface_nodes, 1);  // surface nodes stay put
-    r.optimisation = optimise(r.mesh, fixed, options.optimise, [&](double f) {
-      if (progress) progress("optimise", f);
-    });
+    // Surface nodes slide on the input, feature-curve nodes stay; the rest move freely.
+    std::vector<char> mobility(r.mesh.points.size(), kFree);
+    for (std::size_t v = 0; v < layers.surface_nodes; ++v) mobility[v] = layers.on_feature[v] ? kFixed : kSlides;
+    const front::SurfaceProjector input_surface(input);
+    r.optimisation = optimise(
+        r.mesh, mobility, options.optimise, [&](const Vec3& p) { return input_surface.closest_point(p); },
+        [&](double f) {
+          if (progress) progress("optimise", f);
+        });
   }
 
   stage("check");

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <regex>
+#include <set>
 #include <fstream>
 #include <map>
 
@@ -163,7 +165,13 @@ TEST(MeshCommand, ProgressOnATerminalOnlyAndNotWithQuiet) {
   ASSERT_EQ(tty.exit_code, 0) << tty.out;
   for (const char* stage : {"surface", "layers", "core", "optimise", "check"})
     EXPECT_NE(tty.out.find(std::string("plaster: ") + stage), std::string::npos) << stage << "\n" << tty.out;
-  EXPECT_NE(tty.out.find("optimise    50%"), std::string::npos) << tty.out;
+  // The optimiser's percent rises through the sweeps.
+  std::vector<int> percents;
+  const std::regex optimise_percent("optimise +([0-9]+)%");
+  for (auto it = std::sregex_iterator(tty.out.begin(), tty.out.end(), optimise_percent); it != std::sregex_iterator(); ++it)
+    percents.push_back(std::stoi((*it)[1]));
+  EXPECT_GE(std::set<int>(percents.begin(), percents.end()).size(), 3u) << tty.out;
+  EXPECT_TRUE(std::is_sorted(percents.begin(), percents.end())) << tty.out;
   const auto quiet = test::run_command("script -qec '" + mesh + test::scratch("progress_quiet.vtu").string() +
                                        " -q' /dev/null");
   ASSERT_EQ(quiet.exit_code, 0) << quiet.out;

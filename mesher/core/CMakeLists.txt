@@ -6,5 +6,4 @@ add_library(plaster_core
 target_include_directories(plaster_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/plaster>)
 # OpenMP: the optimiser moves the nodes of one colour in parallel.
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(plaster_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE OpenMP::OpenMP_CXX)

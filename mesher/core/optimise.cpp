@@ -82,8 +82,14 @@ Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, V
 }
 }  // namespace
 
-OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const OptimiseOptions& options,
+OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options,
+                        const std::function<Vec3(const Vec3&)>& project,
                         const std::function<void(double)>& progress) {
+  const auto fixed = [&](std::size_t v) { return mobility[v] == kFixed; };
+  // A trial position of node v: on the surface for sliding nodes.
+  const auto place = [&](int v, const Vec3& p) {
+    mesh.points[v] = mobility[v] == kSlides && project ? project(p) : p;
+  };
   OptimiseResult r;
   const QualitySummary before = summarize_quality(mesh);
   r.min_scaled_jacobian_before = before.min_scaled_jacobian;
@@ -108,7 +114,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     std::vector<char> active(mesh.points.size(), 0);
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
       if (hex_scaled_jacobian(hex_points(mesh, c)) < below)
-        for (int v : mesh.hexes[c]) active[v] = !fixed[v];
+        for (int v : mesh.hexes[c]) active[v] = !fixed(v);
     return active;
   };
   // Nodes coloured so that no two of one colour share a hex: a node's move reads only the nodes of
@@ -121,7 +127,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     std::vector<int> colour(mesh.points.size(), -1);
     std::vector<int> seen_by;  // colour → last node that saw it among its hex neighbours
     for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-      if (fixed[v] || hexes_of[v].empty()) continue;
+      if (fixed(v) || hexes_of[v].empty()) continue;
       for (int c : hexes_of[v])
         for (int w : mesh.hexes[c])
           if (colour[w] >= 0) seen_by[colour[w]] = static_cast<int>(v);
@@ -156,7 +162,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
       for (std::size_t v = 0; v < mesh.points.size(); ++v) {
         if (!moved_now[v]) continue;
         next[v] = 1;
-        for (int n : neighbours[v]) next[n] = !fixed[n];
+        for (int n : neighbours[v]) next[n] = !fixed(n);
       }
       r.moves += moved;
       if (moved == 0) break;
@@ -178,7 +184,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     centroid /= static_cast<double>(neighbours[v].size());
     const Vec3 start = mesh.points[v];
     for (double step : {1.0, 0.5, 0.25}) {
-      mesh.points[v] = start + step * (centroid - start);
+      place(v, start + step * (centroid - start));
       const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
       if (q.min_sj >= old.min_sj && q.kappa < old.kappa) return true;
     }
@@ -195,18 +201,18 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     const Vec3 start = mesh.points[v];
     Vec3 g;
     for (int a = 0; a < 3; ++a) {
-      mesh.points[v](a) = start(a) + h;
+      place(v, start + h * Vec3::Unit(a));
       const double up = local_quality(mesh, hexes_of[v], v).min_sj;
-      mesh.points[v](a) = start(a) - h;
+      place(v, start - h * Vec3::Unit(a));
       const double down = local_quality(mesh, hexes_of[v], v).min_sj;
-      mesh.points[v](a) = start(a);
+      mesh.points[v] = start;
       g(a) = (up - down) / (2 * h);
     }
     if (!(g.squaredNorm() > 0)) return false;
     const Vec3 direction = g.normalized();
     double step = 0.05 * edge;
     for (int k = 0; k < 5; ++k, step *= 0.5) {
-      mesh.points[v] = start + step * direction;
+      place(v, start + step * direction);
       const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
       if (q.min_sj > old.min_sj + 1e-9) return true;
     }
@@ -223,7 +229,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const Opt
     const Vec3 direction = -g.normalized();
     double step = 0.1 * mean_edge(v);
     for (int k = 0; k < 5; ++k, step *= 0.5) {
-      mesh.points[v] = start + step * direction;
+      place(v, start + step * direction);
       const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
       if (q.kappa2 < old.kappa2 && q.min_sj >= old.min_sj) return true;
     }

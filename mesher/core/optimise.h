@@ -21,14 +21,25 @@ struct OptimiseResult {
   std::size_t moves = 0;  ///< accepted node moves over all sweeps
 };
 
-/// Improves the positions of the nodes with fixed[node] == 0 in two phases: smart Laplacian
-/// smoothing (towards the centroid of the hex-edge neighbours, steps 1, ½, ¼), then per-node
+/// How the optimiser may move a node (values of the `mobility` array).
+enum NodeMobility : char {
+  kFree = 0,    ///< anywhere
+  kFixed = 1,   ///< not at all
+  kSlides = 2,  ///< along a surface: every trial position is mapped by `project`
+};
+
+/// Improves node positions in three phases: smart Laplacian smoothing (towards the centroid of
+/// the hex-edge neighbours, steps 1, ½, ¼); raising the worst corners (nodes of hexes below
+/// worst_target step along the gradient of their local minimum scaled Jacobian); then per-node
 /// descent of Σ κ² over the corners the node takes part in (analytic gradient, backtracking).
-/// A move is kept only if that local objective drops and the minimum scaled Jacobian of the
-/// hexes around the node does not: the mesh's minimum scaled Jacobian can only rise, and no
-/// corner can invert (κ² is a barrier at det A → 0). `progress(f)` is told the fraction f of the
-/// sweeps done after each sweep.
-OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& fixed, const OptimiseOptions& options = {},
+/// A move is kept only if its phase's local objective improves and the minimum scaled Jacobian
+/// of the hexes around the node does not drop: the mesh's minimum scaled Jacobian can only rise,
+/// and no corner can invert (κ² is a barrier at det A → 0). Sliding nodes are put back on their
+/// surface by `project` (e.g. the closest point on the input) at every trial, so they move
+/// tangentially; `project` may be called from several threads at once. `progress(f)` is told
+/// the fraction f of the sweeps done after each sweep.
+OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options = {},
+                        const std::function<Vec3(const Vec3&)>& project = {},
                         const std::function<void(double)>& progress = {});
 
 }  // namespace plaster
