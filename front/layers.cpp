@@ -6,6 +6,8 @@
 #include "mesher/core/optimise.h"
 #include "mesher/core/quality.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -260,6 +262,9 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
       c.poor = std::to_string(q.inverted) + " hexes of the layer would be inverted";
     else if (q.min_scaled_jacobian < options.min_scaled_jacobian)
       c.poor = "a hex of the layer would have scaled Jacobian below " + std::to_string(options.min_scaled_jacobian);
+    else if (automatic && q.mean_scaled_jacobian < options.min_mean_scaled_jacobian)
+      c.poor = fmt::format("the layer's mean scaled Jacobian would be {:.3f}, below {}: no better than "
+                           "the core it would squeeze", q.mean_scaled_jacobian, options.min_mean_scaled_jacobian);
     const SurfaceMesh inner = front_surface(c.front, c.points), outer = front_surface(from, c.points);
     if (count_self_intersections(inner) > 0)
       c.collision = "the fronts would collide (the new front self-intersects)";

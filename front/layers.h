@@ -27,6 +27,10 @@ struct LayerOptions {
   /// A layer with a worse hex is not added (the front stops). 0.2 lets layers form along sharp
   /// features, where they are still better than the tet-split core that would replace them.
   double min_scaled_jacobian = 0.1;
+  /// Automatic mode: a layer whose mean scaled Jacobian is below this is not added. Layers
+  /// degrade as a front closes in (a torus's tube shrinks); below ~0.6 a layer is no better than
+  /// the tet-split core (mean ≈ 0.56) and only squeezes it.
+  double min_mean_scaled_jacobian = 0.6;
   int relaxation_steps = 2;      ///< tangential relaxation sweeps of each new layer
   bool smooth_layers = true;     ///< optimise each new layer's nodes (older nodes fixed) before judging it
 };
