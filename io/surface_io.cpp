@@ -10,6 +10,7 @@
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <fmt/format.h>
 
@@ -144,10 +145,10 @@ std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
   return i;
 }
 
-// Checks that the soup is a closed, consistently oriented 2-manifold, throwing InputError with
-// counts and a location when not.
-void check_topology(const std::string& file, const std::vector<Point>& points,
-                    const std::vector<Polygon>& polygons) {
+// Checks that the soup is a closed 2-manifold, throwing InputError with counts and a location
+// when not; returns the number of edges whose two faces disagree in orientation.
+std::size_t check_topology(const std::string& file, const std::vector<Point>& points,
+                           const std::vector<Polygon>& polygons) {
   // Undirected edge → the directed uses of it (+1: a→b with a < b, −1: the reverse).
   std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> edges;
   for (const Polygon& f : polygons)
@@ -157,7 +158,6 @@ void check_topology(const std::string& file, const std::vector<Point>& points,
     }
   std::size_t non_manifold = 0, boundary = 0, misoriented = 0;
   const std::pair<std::size_t, std::size_t>* first_non_manifold = nullptr;
-  const std::pair<std::size_t, std::size_t>* first_misoriented = nullptr;
   std::vector<std::size_t> parent(points.size());
   std::iota(parent.begin(), parent.end(), 0);
   std::set<std::size_t> boundary_vertices;
@@ -170,7 +170,7 @@ void check_topology(const std::string& file, const std::vector<Point>& points,
       boundary_vertices.insert(edge.first);
       boundary_vertices.insert(edge.second);
     } else if (uses[0] == uses[1]) {
-      if (!misoriented++) first_misoriented = &edge;
+      ++misoriented;
     }
   }
   if (non_manifold)
@@ -184,11 +184,6 @@ void check_topology(const std::string& file, const std::vector<Point>& points,
     throw InputError(fmt::format("{}: not closed: {} boundary edges in {} holes (first near {})",
                                  file, boundary, loops.size(), at(points[*boundary_vertices.begin()])));
   }
-  if (misoriented)
-    throw InputError(fmt::format("{}: inconsistent orientation: {} edges are traversed the same "
-                                 "way by both their faces (first between {} and {})",
-                                 file, misoriented, at(points[first_misoriented->first]),
-                                 at(points[first_misoriented->second])));
   // Non-manifold vertices: the faces around each vertex must form one fan, i.e. be connected
   // through the edges they share at that vertex.
   std::vector<std::vector<std::size_t>> faces_of(points.size());
@@ -218,6 +213,7 @@ void check_topology(const std::string& file, const std::vector<Point>& points,
     throw InputError(fmt::format("{}: non-manifold: {} vertices where separate sheets touch "
                                  "(first at {})",
                                  file, pinched, at(points[first_pinched])));
+  return misoriented;
 }
 }  // namespace
 
@@ -286,7 +282,19 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
   if (r.dropped_degenerate)
     r.warnings.push_back(fmt::format("{}: dropped {} degenerate faces", file, r.dropped_degenerate));
 
-  check_topology(file, merged, kept);
+  // A closed manifold whose faces disagree in orientation (common in STL exports) is repaired by
+  // CGAL's orient_polygon_soup; one that cannot be oriented at all is refused.
+  if (const std::size_t misoriented = check_topology(file, merged, kept)) {
+    const std::vector<Polygon> before = kept;
+    if (!CGAL::Polygon_mesh_processing::orient_polygon_soup(merged, kept) || check_topology(file, merged, kept))
+      throw InputError(fmt::format("{}: non-orientable: {} edges are traversed the same way by both "
+                                   "their faces and no choice of face orientations fixes that",
+                                   file, misoriented));
+    std::size_t reversed = 0;
+    for (std::size_t f = 0; f < kept.size(); ++f) reversed += kept[f] != before[f];
+    r.warnings.push_back(fmt::format("{}: reversed {} faces whose orientation disagreed with their "
+                                     "neighbours'", file, reversed));
+  }
 
   SurfaceMesh mesh;
   std::vector<SurfaceMesh::VertexHandle> handles(merged.size());

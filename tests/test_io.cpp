@@ -236,7 +236,7 @@ TEST_P(BadSurfaces, AreRefusedWithAMessageNamingFileAndDefect) {
 INSTANTIATE_TEST_SUITE_P(
     Corpus, BadSurfaces,
     ::testing::Values(BadSurface{"open.off", "not closed: 3 boundary edges in 1 holes"},
-                      BadSurface{"misoriented.off", "inconsistent orientation"},
+                      BadSurface{"nonorientable.off", "non-orientable: 10 edges"},
                       BadSurface{"nonmanifold_edge.off", "1 edges shared by more than two faces"},
                       BadSurface{"nonmanifold_vertex.off", "1 vertices where separate sheets touch"},
                       BadSurface{"garbage.stl", "no faces could be read"},
@@ -259,6 +259,13 @@ TEST(SurfaceIo, RepairableDefectsAreRepairedAndReported) {
   EXPECT_EQ(report.dropped_degenerate, 1u);
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_NE(report.warnings[0].find("dropped 1 degenerate"), std::string::npos);
+  // One face of the tetrahedron reversed: CGAL's orient_polygon_soup makes all four agree (which
+  // way round the whole is, the surface preparation decides).
+  report = {};
+  const SurfaceMesh misoriented = io::read_surface(test::source("tests/data/bad/misoriented.off"), &report);
+  EXPECT_TRUE(is_closed(misoriented));
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("reversed 1 faces"), std::string::npos) << report.warnings[0];
   // Inside-out is not a reading defect: the surface preparation flips it.
   EXPECT_EQ(io::read_surface(test::source("tests/data/bad/inside_out.off")).n_faces(), 4u);
 }

@@ -266,7 +266,7 @@ TEST(SurfaceCommand, WritesPreparedTrianglesOrQuadsAndRefusesBadInput) {
   const SurfaceMesh q = io::read_surface(dir / "q.obj");
   EXPECT_EQ(q.n_faces(), 3 * l.n_faces());
   for (auto f : q.faces()) EXPECT_EQ(q.valence(f), 4u);
-  for (const char* bad : {"open.off", "nonmanifold_edge.off", "misoriented.off"}) {
+  for (const char* bad : {"open.off", "nonmanifold_edge.off", "nonorientable.off"}) {
     const fs::path out = dir / "never.off";
     r = test::run_command(plaster + " surface " + test::source(std::string("tests/data/bad/") + bad) +
                           " -o " + out.string());

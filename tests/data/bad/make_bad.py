@@ -19,7 +19,10 @@ def shifted(faces, k):
 
 off("tet.off", tet_points, tet)
 off("open.off", tet_points, tet[:3])
-off("misoriented.off", tet_points, tet[:3] + [(1, 3, 2)])
+off("misoriented.off", tet_points, tet[:3] + [(1, 3, 2)])  # repairable: one face reversed
+# The 6-vertex real projective plane: closed and manifold, but no face orientation is consistent.
+off("nonorientable.off", [(1, 0, 0), (0, 1, 0), (0, 0, 1), (-1, 0.2, 0), (0, -1, 0.3), (0.2, 0, -1)],
+    [(0, 1, 2), (0, 2, 3), (0, 3, 4), (0, 4, 5), (0, 5, 1), (1, 2, 4), (2, 3, 5), (3, 4, 1), (4, 5, 2), (5, 1, 3)])
 off("inside_out.off", tet_points, [f[::-1] for f in tet])
 off("degenerate_face.off", tet_points, tet + [(0, 0, 1)])
 # Every face with its own copies of the vertices, as raw exports do.
