@@ -3,12 +3,14 @@
 
 #include "mesher/core/error.h"
 #include "mesher/core/hex_faces.h"
+#include "mesher/core/quality.h"
 
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace plaster::mesher {
@@ -45,6 +47,28 @@ SurfaceMesh boundary_surface(const HexMesh& mesh) {
     m.add_face(vertex(q[0]), vertex(q[2]), vertex(q[3]));
   }
   return m;
+}
+// Puts the mid and centre nodes of the front's patches that belong to inverted hexes among
+// mesh.hexes[first, end) back at their edge midpoints and centroids; returns how many moved.
+std::size_t flatten_front_nodes_of_inverted_hexes(HexMesh& mesh, const front::Front& front, std::size_t first) {
+  std::map<int, std::vector<int>> flat_of;  // front mid or centre node → the corners it is the mean of
+  for (std::size_t t = 0; t < front.corners.size(); ++t) {
+    const auto& k = front.corners[t];
+    for (int e = 0; e < 3; ++e) flat_of[front.mids[t][e]] = {k[e], k[(e + 1) % 3]};
+    flat_of[front.centres[t]] = {k[0], k[1], k[2]};
+  }
+  std::set<int> moved;
+  for (std::size_t c = first; c < mesh.hexes.size(); ++c) {
+    if (!hex_is_inverted(hex_points(mesh, c))) continue;
+    for (int v : mesh.hexes[c]) {
+      const auto it = flat_of.find(v);
+      if (it == flat_of.end() || !moved.insert(v).second) continue;
+      Vec3 mean = Vec3::Zero();
+      for (int corner : it->second) mean += mesh.points[corner];
+      mesh.points[v] = mean / static_cast<double>(it->second.size());
+    }
+  }
+  return moved.size();
 }
 }  // namespace
 
@@ -88,8 +112,18 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
 
   if (!options.shell_only) {
     stage("core");
+    const std::size_t first_core = r.mesh.hexes.size();
     r.core = fill_void(r.mesh, layers.inner, name);
     r.region.resize(r.mesh.hexes.size(), 0);
+    // With no layers the core meets the surface front, whose mids and centres were projected onto
+    // the curved input. Where the curve is tight relative to h that can invert a split hex; those
+    // nodes go back to their triangle's edge midpoint or centroid, where the split of a positive
+    // tet is always positive (the optimiser then slides them towards the input as far as validity
+    // allows).
+    if (r.hexes_per_layer.empty())
+      if (const std::size_t flattened = flatten_front_nodes_of_inverted_hexes(r.mesh, layers.inner, first_core))
+        r.warnings.push_back(fmt::format("{}: {} surface nodes left on the remeshed triangles instead of the "
+                                         "input (curvature tight for size {:.4g})", name, flattened, r.size));
     if (r.mesh.hexes.size() > options.max_hexes)
       throw InputError(fmt::format("{}: the mesh has {} hexes, more than the limit of {} (--max-hexes); "
                                    "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
@@ -114,8 +148,9 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     const double tolerance = std::max(0.005 * r.bounding_diagonal, 0.3 * r.size);
     if (r.boundary_distance > tolerance)
       throw std::runtime_error(fmt::format("{}: self-check failed: the mesh boundary is {:.4g} from the input "
-                                           "surface (tolerance {:.4g})",
-                                           name, r.boundary_distance, tolerance));
+                                           "surface (tolerance {:.4g}); the part has curves too tight for "
+                                           "size {:.4g}: try a smaller --size",
+                                           name, r.boundary_distance, tolerance, r.size));
   }
   stage("");
   return r;

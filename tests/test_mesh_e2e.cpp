@@ -103,11 +103,11 @@ TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   EXPECT_NEAR(j["volume"].get<double>(), ind.volume, 1e-9 * std::abs(ind.volume));
   // ... and that is the input's volume.
-  const double input_volume = surface_volume(io::read_surface(test::source(c.file)));
+  const double input_volume = std::abs(surface_volume(io::read_surface(test::source(c.file))));
   EXPECT_NEAR(ind.volume, input_volume, 0.01 * input_volume);
   // Quality floor of this version (see README for the measured values).
-  EXPECT_GT(ind.min_sj, 0.05);
-  EXPECT_GT(ind.mean_sj, 0.45);
+  EXPECT_GT(ind.min_sj, 0.12);
+  EXPECT_GT(ind.mean_sj, 0.5);
   EXPECT_NEAR(j["min_scaled_jacobian"].get<double>(), ind.min_sj, 1e-9);
   EXPECT_TRUE(j["check"]["ok"].get<bool>());
   EXPECT_LE(j["check"]["boundary_distance_over_diagonal"].get<double>(), 0.005);
@@ -118,7 +118,8 @@ INSTANTIATE_TEST_SUITE_P(Models, MeshModels,
                                            Model{"models/torus.stl", 1.0}, Model{"models/lbracket.stl", 2.0},
                                            Model{"models/plate.stl", 1.5}, Model{"models/cad_cylinder.stl", 1.5},
                                            Model{"models/bracket_cad.stl", 2.0}, Model{"models/cube.off", 1.5},
-                                           Model{"models/cube_quads.off", 1.5}, Model{"models/torus.off", 1.0}),
+                                           Model{"models/cube_quads.off", 1.5}, Model{"models/torus.off", 1.0},
+                                           Model{"models/wedge.stl", 1.0}, Model{"models/cone.stl", 0.4}),
                          [](const auto& info) {
                            std::string n = fs::path(info.param.file).filename().string();
                            for (char& ch : n)
@@ -176,4 +177,18 @@ TEST(MeshCommand, ProgressOnATerminalOnlyAndNotWithQuiet) {
                                        " -q' /dev/null");
   ASSERT_EQ(quiet.exit_code, 0) << quiet.out;
   EXPECT_EQ(quiet.out.find("plaster:"), std::string::npos) << quiet.out;
+}
+
+TEST(MeshCommand, TightCurvesWithoutLayersStayValid) {
+  // With no layers the core meets the surface front, whose mid and centre nodes sit on the curved
+  // input; at the cone's Ø0.6 top they would invert split hexes, so they stay on the triangles.
+  const fs::path out = test::scratch("cone_no_layers.vtu");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/cone.stl") +
+                                   " --layers 0 -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("surface nodes left on the remeshed triangles"), std::string::npos) << r.err;
+  const Independent ind = check_file(out);
+  EXPECT_EQ(ind.non_positive, 0u);
+  EXPECT_EQ(ind.overshared_faces, 0u);
+  EXPECT_EQ(ind.open_boundary_edges, 0u);
 }
