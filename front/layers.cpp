@@ -1,6 +1,7 @@
 // Hex layers advanced inward from the quad front (see layers.h).
 #include "front/layers.h"
 
+#include "front/collisions.h"
 #include "front/quad_front.h"
 #include "mesher/core/hex_element.h"
 #include "mesher/core/optimise.h"
@@ -230,12 +231,13 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     Front front;
     std::string poor;       ///< why the layer's hexes are not acceptable, or empty
     std::string collision;  ///< why its front would collide, or empty
+    std::size_t collisions = 0;  ///< its hexes overlapping others they share no node with
     bool ok() const { return poor.empty() && collision.empty(); }
     const std::string& reason() const { return poor.empty() ? collision : poor; }
   };
   const auto build_layer = [&](const std::vector<Vec3>& points, const std::vector<Hex>& hexes,
                                const Front& from) {
-    Candidate c{points, hexes, {}, {}, {}};
+    Candidate c{points, hexes, {}, {}, {}, 0};
     c.front = advance_layer(from, c.points, c.hexes, options);
     // Smooth the new nodes against the fixed older ones before judging the layer: next to a
     // sharp edge the offset of a thin boundary quad is a tall, slanted hex (scaled Jacobian
@@ -270,6 +272,17 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
       c.collision = "the fronts would collide (the new front self-intersects)";
     else if (surfaces_intersect(inner, outer))
       c.collision = "the new front would cross the previous one";
+    // Element level: new hexes overlapping hexes they share no node with (another part of the
+    // front, an older layer), from the BVH; the checks above see only the fronts' faces. Such a
+    // layer is refused itself, but does not count as "no room" for the layer before it.
+    const HexMesh grown{c.points, c.hexes};
+    const std::vector<HexCollision> overlaps = find_collisions(grown, hexes.size());
+    c.collisions = overlaps.size();
+    if (c.poor.empty() && !overlaps.empty()) {
+      const Vec3 at = hex_centre(hex_points(grown, overlaps[0].a));
+      c.poor = fmt::format("{} pairs of hexes would overlap (first near ({:.4g}, {:.4g}, {:.4g}))",
+                           overlaps.size(), at.x(), at.y(), at.z());
+    }
     return c;
   };
 
@@ -279,6 +292,7 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
   for (int layer = 1; next && layer <= limit; ++layer) {
     if (!next->ok()) {
       reason = next->reason();
+      out.collisions = next->collisions;
       break;
     }
     std::optional<Candidate> after;
@@ -286,6 +300,7 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     // Automatic mode keeps room for the core: a further layer must not make the fronts collide.
     if (automatic && !after->collision.empty()) {
       reason = "no room for the core after one more layer: " + after->collision;
+      out.collisions = after->collisions;
       break;
     }
     out.hexes_per_layer.push_back(next->hexes.size() - out.mesh.hexes.size());

@@ -109,6 +109,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   r.region = layers.hex_layer;
   r.hexes_per_layer = layers.hexes_per_layer;
   r.layer_stop_reason = layers.stop_reason;
+  r.layer_collisions = layers.collisions;
 
   if (!options.shell_only) {
     stage("core");

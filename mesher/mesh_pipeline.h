@@ -35,6 +35,7 @@ struct MeshResult {
   std::vector<int> region;              ///< per hex: its layer (1 = at the surface), 0 = core
   std::vector<std::size_t> hexes_per_layer;
   std::string layer_stop_reason;
+  std::size_t layer_collisions = 0;     ///< overlapping hex pairs in the layer that stopped the front
   std::size_t surface_triangles = 0, surface_features = 0;
   double size = 0;                      ///< the h used
   VoidFill core;

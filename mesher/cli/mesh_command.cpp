@@ -50,7 +50,8 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
   j["surface"] = {{"triangles", r.surface_triangles}, {"feature_edges", r.surface_features}};
   j["front"] = {{"layers", r.hexes_per_layer.size()},
                 {"hexes_per_layer", r.hexes_per_layer},
-                {"stop_reason", r.layer_stop_reason}};
+                {"stop_reason", r.layer_stop_reason},
+                {"collisions", r.layer_collisions}};
   j["regions"] = {{"layers", layer_hexes}, {"core", r.core.hexes}};
   j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches}};
   j["optimisation"] = {{"moves", r.optimisation.moves},

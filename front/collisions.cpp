@@ -1,0 +1,110 @@
+// Element collisions with a CGAL AABB tree over hex boxes (see collisions.h).
+#include "front/collisions.h"
+
+#include "mesher/core/hex_element.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <array>
+
+namespace plaster::front {
+
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Box = Kernel::Iso_cuboid_3;
+using Triangle = Kernel::Triangle_3;
+
+struct ElementBox {
+  int hex;
+  Box box;
+};
+
+// An AABB-tree primitive: one hex, its bounding box as the datum.
+struct ElementBoxPrimitive {
+  using Id = int;
+  using Datum = Box;
+  using Point = Kernel::Point_3;
+  ElementBoxPrimitive() = default;
+  explicit ElementBoxPrimitive(std::vector<ElementBox>::const_iterator it) : hex(it->hex), box(it->box) {}
+  Id id() const { return hex; }
+  const Datum& datum() const { return box; }
+  Point reference_point() const { return box.min(); }
+  int hex = -1;
+  Box box;
+};
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, ElementBoxPrimitive>>;
+
+Kernel::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
+
+Box bounding_box(const HexPoints& x) {
+  const Vec3 lo = x.rowwise().minCoeff(), hi = x.rowwise().maxCoeff();
+  return {point(lo), point(hi)};
+}
+
+// The 12 triangles of a hex's faces (kHexFaces, each quad split along its 0–2 diagonal).
+std::array<Triangle, 12> face_triangles(const HexPoints& x) {
+  std::array<Triangle, 12> t;
+  for (int f = 0; f < 6; ++f) {
+    const auto& q = kHexFaces[f];
+    t[2 * f] = {point(x.col(q[0])), point(x.col(q[1])), point(x.col(q[2]))};
+    t[2 * f + 1] = {point(x.col(q[0])), point(x.col(q[2])), point(x.col(q[3]))};
+  }
+  return t;
+}
+
+// p inside the hex x (a box test first: the inverse map is a Newton solve).
+bool contains(const HexPoints& x, const Vec3& p) {
+  if ((p.array() < x.rowwise().minCoeff().array()).any() || (p.array() > x.rowwise().maxCoeff().array()).any())
+    return false;
+  const auto xi = map_to_local(x, p);
+  return xi && (xi->array().abs() <= 1.0).all();
+}
+
+bool overlap(const HexPoints& a, const HexPoints& b) {
+  const auto ta = face_triangles(a), tb = face_triangles(b);
+  for (const Triangle& s : ta)
+    for (const Triangle& t : tb)
+      if (CGAL::do_overlap(s.bbox(), t.bbox()) && CGAL::do_intersect(s, t)) return true;
+  // A hex swallowed whole, or a corner poking through a warped face between its two triangles.
+  if (contains(b, hex_centre(a)) || contains(a, hex_centre(b))) return true;
+  for (int i = 0; i < 8; ++i)
+    if (contains(b, a.col(i)) || contains(a, b.col(i))) return true;
+  return false;
+}
+
+bool share_a_node(const Hex& a, const Hex& b) {
+  for (int u : a)
+    if (std::find(b.begin(), b.end(), u) != b.end()) return true;
+  return false;
+}
+}  // namespace
+
+std::vector<HexCollision> find_collisions(const HexMesh& mesh, std::size_t first) {
+  std::vector<ElementBox> boxes;
+  boxes.reserve(mesh.hexes.size());
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+    boxes.push_back({static_cast<int>(c), bounding_box(hex_points(mesh, c))});
+  Tree tree(boxes.cbegin(), boxes.cend());
+  tree.build();
+
+  std::vector<HexCollision> found;
+  std::vector<int> candidates;
+  for (std::size_t n = first; n < mesh.hexes.size(); ++n) {
+    candidates.clear();
+    tree.all_intersected_primitives(boxes[n].box, std::back_inserter(candidates));
+    const HexPoints x = hex_points(mesh, n);
+    for (int m : candidates) {
+      // Each pair once: a checked hex is paired with a later checked one or any unchecked one.
+      if (m == static_cast<int>(n) || (m >= static_cast<int>(first) && m < static_cast<int>(n))) continue;
+      if (share_a_node(mesh.hexes[n], mesh.hexes[m])) continue;
+      if (overlap(x, hex_points(mesh, m))) found.push_back({static_cast<int>(n), m});
+    }
+  }
+  return found;
+}
+
+}  // namespace plaster::front

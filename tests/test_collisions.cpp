@@ -1,0 +1,94 @@
+// Element collisions: none in a conforming grid; a shifted copy and a swallowed hex are found;
+// every overlap a brute-force point sampling sees among random hexes is found by the BVH.
+#include "front/collisions.h"
+#include "mesher/core/hex_element.h"
+#include "tests/support/random_hex.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace plaster;
+
+namespace {
+// Appends hex x with its own 8 new nodes.
+void add_hex(HexMesh& m, const HexPoints& x) {
+  Hex h;
+  for (int i = 0; i < 8; ++i) {
+    h[i] = static_cast<int>(m.points.size());
+    m.points.push_back(x.col(i));
+  }
+  m.hexes.push_back(h);
+}
+
+HexPoints unit_cell(const Vec3& lo, double side) {
+  HexPoints x;
+  for (int i = 0; i < 8; ++i) x.col(i) = lo + side * 0.5 * (kHexNodeLocal[i] + Vec3::Ones());
+  return x;
+}
+}  // namespace
+
+TEST(Collisions, NoneInAConformingGrid) {
+  EXPECT_TRUE(front::find_collisions(test::grid_mesh(4, 4, 4), 0).empty());
+}
+
+TEST(Collisions, AShiftedCellOverlapsExactlyItsEightNeighbours) {
+  HexMesh m = test::grid_mesh(4, 4, 4);
+  const std::size_t first = m.hexes.size();
+  add_hex(m, unit_cell(Vec3(0.5, 0.5, 0.5), 1.0));  // [0.5, 1.5]³ straddles cells 0–1 on each axis
+  const auto found = front::find_collisions(m, first);
+  std::set<int> hit;
+  for (const auto& c : found) {
+    EXPECT_EQ(c.a, static_cast<int>(first));
+    hit.insert(c.b);
+  }
+  ASSERT_EQ(hit.size(), 8u);
+  for (int c : hit) {
+    const Vec3 centre = hex_centre(hex_points(m, c));
+    EXPECT_TRUE((centre.array() < 2.0).all()) << c;
+  }
+}
+
+TEST(Collisions, AHexSwallowedWholeIsFound) {
+  HexMesh m = test::grid_mesh(3, 3, 3);
+  const std::size_t first = m.hexes.size();
+  add_hex(m, unit_cell(Vec3(1.4, 1.4, 1.4), 0.2));  // inside cell (1, 1, 1), touching none of its faces
+  const auto found = front::find_collisions(m, first);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(hex_centre(hex_points(m, found[0].b)), Vec3(1.5, 1.5, 1.5));
+}
+
+TEST(Collisions, FindsEveryOverlapThatPointSamplingSees) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> where(0.0, 6.0);
+  HexMesh m;
+  for (int i = 0; i < 60; ++i) {
+    HexPoints x = test::random_valid_hex(rng, 0.2);
+    const Vec3 shift = Vec3(where(rng), where(rng), where(rng)) - hex_centre(x);
+    x.colwise() += shift;
+    add_hex(m, x);
+  }
+  const auto found = front::find_collisions(m, 0);
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& c : found) pairs.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  EXPECT_EQ(pairs.size(), found.size()) << "a pair reported twice";
+  // Brute force: a grid of interior points of one hex found inside the other.
+  std::size_t sampled = 0;
+  for (int a = 0; a < 60; ++a)
+    for (int b = a + 1; b < 60; ++b) {
+      const HexPoints xa = hex_points(m, a), xb = hex_points(m, b);
+      bool inside = false;
+      for (int i = 0; i < 5 && !inside; ++i)
+        for (int j = 0; j < 5 && !inside; ++j)
+          for (int k = 0; k < 5 && !inside; ++k) {
+            const Vec3 xi(-0.8 + 0.4 * i, -0.8 + 0.4 * j, -0.8 + 0.4 * k);
+            const auto local = map_to_local(xb, map_to_global(xa, xi));
+            inside = local && (local->array().abs() < 1.0).all();
+          }
+      if (!inside) continue;
+      ++sampled;
+      EXPECT_TRUE(pairs.count({a, b})) << a << " " << b;
+    }
+  EXPECT_GT(sampled, 5u);  // the scatter is dense enough to test something
+}
