@@ -192,3 +192,21 @@ TEST(MeshCommand, TightCurvesWithoutLayersStayValid) {
   EXPECT_EQ(ind.overshared_faces, 0u);
   EXPECT_EQ(ind.open_boundary_edges, 0u);
 }
+
+TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
+  // The plate is thinner than 2h: a second layer from each side would cross the other side's.
+  // The front stops, the report counts the overlapping hex pairs the BVH found in that layer, and
+  // the mesh written is valid and fills the plate.
+  const fs::path out = test::scratch("plate_front.vtu"), report = test::scratch("plate_front.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/plate.stl") +
+                                   " -o " + out.string() + " --report " + report.string() + " -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_NE(j["front"]["stop_reason"].get<std::string>().find("collide"), std::string::npos) << j["front"];
+  EXPECT_GT(j["front"]["collisions"].get<int>(), 100) << j["front"];
+  const Independent ind = check_file(out);
+  EXPECT_EQ(ind.non_positive, 0u);
+  EXPECT_EQ(ind.overshared_faces, 0u);
+  EXPECT_NEAR(ind.volume, std::abs(surface_volume(io::read_surface(test::source("models/plate.stl")))),
+              0.01 * ind.volume);
+}
