@@ -132,7 +132,7 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
     out.warnings.push_back(fmt::format("{}: {} of {} components were inside-out and were flipped",
                                        name, out.flipped_components, out.components));
 
-  out.size = options.size > 0 ? options.size : median_edge_length(input);
+  out.size = options.size > 0 ? options.size : default_size(input);
   auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;
   PMP::detect_sharp_edges(m, options.feature_angle, feature);
   if (options.remesh) {
@@ -189,6 +189,12 @@ double median_edge_length(const SurfaceMesh& mesh) {
   for (auto e : mesh.edges()) lengths.push_back(mesh.calc_edge_length(e));
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
   return lengths[lengths.size() / 2];
+}
+
+double default_size(const SurfaceMesh& mesh) {
+  OpenMesh::Vec3d lo(1e300, 1e300, 1e300), hi = -lo;
+  for (auto v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+  return std::max(median_edge_length(mesh), (hi - lo).norm() / 60.0);
 }
 
 std::size_t count_self_intersections(const SurfaceMesh& triangles) {

@@ -12,7 +12,7 @@
 namespace plaster::front {
 
 struct SurfaceOptions {
-  double size = 0;            ///< target edge length h; 0 = median_edge_length(input)
+  double size = 0;            ///< target edge length h; 0 = default_size(input)
   double feature_angle = 40;  ///< dihedral angle (degrees) above which an edge is a sharp feature
   int iterations = 10;        ///< isotropic remeshing iterations
   bool remesh = true;         ///< false: keep the input triangles (still checked and oriented)
@@ -28,8 +28,12 @@ struct PreparedSurface {
   std::vector<std::string> warnings;
 };
 
-/// The median length of the surface's edges (the default h).
+/// The median length of the surface's edges.
 double median_edge_length(const SurfaceMesh& mesh);
+
+/// The h used when none is given: the median edge length, but not below 1/60 of the bounding
+/// box's diagonal — a finely scanned surface would otherwise ask for millions of hexes.
+double default_size(const SurfaceMesh& mesh);
 
 /// Triangulates polygons, refuses self-intersections (exact predicates; InputError with the
 /// number of intersecting face pairs and a location), orients every component so the surface

@@ -86,7 +86,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     }
   };
 
-  const double size = options.surface.size > 0 ? options.surface.size : front::median_edge_length(input);
+  const double size = options.surface.size > 0 ? options.surface.size : front::default_size(input);
   // Upper-end estimate: the whole volume in tets of edge h (l³/(6√2) each), 4 hexes per tet.
   const double estimate = 4.0 * std::abs(enclosed_volume(input)) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
   if (estimate > static_cast<double>(options.max_hexes))

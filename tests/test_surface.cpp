@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -163,6 +164,39 @@ TEST(SurfacePreparation, CadPartKeepsItsSharpEdges) {
   for (const auto& [a, b] : input_features)
     EXPECT_LT(distance_to_segments(0.5 * (a + b), output_segments), 0.05 * o.size);
   EXPECT_GT(output_features, 100u);
+}
+
+TEST(SurfacePreparation, DefaultSizeIsTheMedianEdgeButNotFinerThanADiagonalSixtieth) {
+  const SurfaceMesh sphere = io::read_surface(test::source("models/sphere.stl"));
+  EXPECT_EQ(front::default_size(sphere), front::median_edge_length(sphere));  // a coarse surface
+  // The unit cube's faces cut into 60 × 60 squares: edges of 1/60 and their diagonals, finer than
+  // the diagonal √3 / 60 allows.
+  SurfaceMesh cube;
+  const int n = 60;
+  std::map<std::array<int, 3>, SurfaceMesh::VertexHandle> vertex;
+  const auto at = [&](std::array<int, 3> g) {
+    auto [it, inserted] = vertex.try_emplace(g);
+    if (inserted) it->second = cube.add_vertex({g[0] / double(n), g[1] / double(n), g[2] / double(n)});
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side)
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const auto corner = [&](int di, int dj) {
+            std::array<int, 3> g{};
+            g[axis] = side * n, g[(axis + 1) % 3] = i + di, g[(axis + 2) % 3] = j + dj;
+            return at(g);
+          };
+          // Outward: (u, v, axis) is right-handed, so u→v winds counter-clockwise seen from +axis.
+          if (side)
+            cube.add_face(corner(0, 0), corner(1, 0), corner(1, 1)), cube.add_face(corner(0, 0), corner(1, 1), corner(0, 1));
+          else
+            cube.add_face(corner(0, 0), corner(1, 1), corner(1, 0)), cube.add_face(corner(0, 0), corner(0, 1), corner(1, 1));
+        }
+  ASSERT_EQ(cube.n_faces(), 6u * 2 * n * n);
+  EXPECT_LT(front::median_edge_length(cube), std::sqrt(3.0) / 60);
+  EXPECT_NEAR(front::default_size(cube), std::sqrt(3.0) / 60, 1e-12);
 }
 
 TEST(SurfacePreparation, InsideOutSurfaceIsFlipped) {

@@ -44,7 +44,7 @@ Action add_surface_command(CLI::App& app) {
       "triangulated first.");
   sub->add_option("IN", o->input, "closed surface")->required();
   sub->add_option("-o,--output", o->output, "prepared surface (.off .stl .obj .ply .vtu)")->required();
-  sub->add_option("--size", o->surface.size, "target edge length h (default: median input edge)")
+  sub->add_option("--size", o->surface.size, "target edge length h (default: the median input edge, but at least 1/60 of the bounding-box diagonal)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--feature-angle", o->surface.feature_angle,
                   "dihedral angle in degrees above which an edge is kept as a sharp feature")
