@@ -1,5 +1,6 @@
 // End to end: `plaster mesh` on every closed model in models/, re-read and checked here with an
 // independent checker (VTK's reader and Verdict, face sharing counted in this file).
+#include "front/prepare_surface.h"
 #include "io/surface_io.h"
 #include "tests/support/run_command.h"
 #include "tests/support/vtk_reference.h"
@@ -138,9 +139,12 @@ TEST(MeshCommand, BadInputExitsTwoAndWritesNothing) {
   }
 }
 
-TEST(MeshCommand, ShellOnlyWritesTheLayers) {
-  const fs::path out = test::scratch("shell.vtu"), report = test::scratch("shell.json");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
+class ShellModels : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShellModels, ShellOnlyWritesTheLayers) {
+  const std::string name = fs::path(GetParam()).stem().string();
+  const fs::path out = test::scratch(name + "_shell.vtu"), report = test::scratch(name + "_shell.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source(GetParam()) +
                                    " -o " + out.string() + " --size 1.2 --layers 3 --shell-only --report " +
                                    report.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -150,9 +154,37 @@ TEST(MeshCommand, ShellOnlyWritesTheLayers) {
   EXPECT_EQ(ind.non_positive, 0u);
   EXPECT_EQ(ind.overshared_faces, 0u);
   EXPECT_EQ(ind.hexes, 3 * j["front"]["hexes_per_layer"][0].get<std::size_t>());
-  // A shell: outer and inner boundary, so its enclosed volume is the layers' volume.
+  // A shell: outer and inner boundary, so its enclosed volume is the layers' volume — overlapping
+  // hexes would count twice in the report's sum, so this also shows none overlap.
   EXPECT_NEAR(j["volume"].get<double>(), ind.volume, 1e-9 * ind.volume);
+  EXPECT_EQ(ind.open_boundary_edges, 0u);  // outer surface and inner front both closed
+  // Neither boundary (the surface, the inner front) intersects itself or the other.
+  const test::VtkGrid grid = test::vtk_read_grid(out);
+  SurfaceMesh boundary;
+  std::vector<SurfaceMesh::VertexHandle> handle(grid.mesh.points.size());
+  for (std::size_t v = 0; v < grid.mesh.points.size(); ++v)
+    handle[v] = boundary.add_vertex({grid.mesh.points[v].x(), grid.mesh.points[v].y(), grid.mesh.points[v].z()});
+  std::map<std::array<int, 4>, std::pair<int, std::array<int, 4>>> faces;
+  for (const Hex& h : grid.mesh.hexes)
+    for (const auto& f : kFaces) {
+      std::array<int, 4> q = {h[f[0]], h[f[1]], h[f[2]], h[f[3]]}, key = q;
+      std::sort(key.begin(), key.end());
+      auto& e = faces[key];
+      ++e.first;
+      e.second = q;
+    }
+  for (const auto& [key, e] : faces)
+    if (e.first == 1) {
+      const auto& q = e.second;
+      boundary.add_face(handle[q[0]], handle[q[1]], handle[q[2]]);
+      boundary.add_face(handle[q[0]], handle[q[2]], handle[q[3]]);
+    }
+  boundary.garbage_collection();
+  EXPECT_EQ(front::count_self_intersections(boundary), 0u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Shells, ShellModels, ::testing::Values("models/sphere.stl", "models/cube.stl"),
+                         [](const auto& info) { return fs::path(info.param).stem().string(); });
 
 TEST(MeshCommand, ProgressOnATerminalOnlyAndNotWithQuiet) {
   const std::string mesh = test::bin("plaster") + " mesh " + test::source("models/torus.stl") + " --size 1.5 -o ";
