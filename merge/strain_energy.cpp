@@ -11,10 +11,16 @@ namespace plaster::merge {
 
 std::optional<ReferenceCell> make_reference_cell(const HexPoints& X) {
   if (!corners_positive(X)) return std::nullopt;
+  // ∂N/∂ξ at the 8 Gauss points, the same for every cell.
+  static const std::array<Eigen::Matrix<double, 8, 3>, 8> derivatives = [] {
+    std::array<Eigen::Matrix<double, 8, 3>, 8> d;
+    for (int g = 0; g < 8; ++g) d[g] = shape_derivatives(gauss_points()[g]);
+    return d;
+  }();
   ReferenceCell ref;
   ref.X = X;
   for (int g = 0; g < 8; ++g) {
-    const Eigen::Matrix<double, 8, 3> dn = shape_derivatives(gauss_points()[g]);
+    const Eigen::Matrix<double, 8, 3>& dn = derivatives[g];
     const Mat3 J = X * dn;
     const double det = J.determinant();
     if (!(det > 0)) return std::nullopt;
