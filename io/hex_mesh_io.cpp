@@ -17,6 +17,7 @@
 #include <vtkInformation.h>
 #include <vtkIntArray.h>
 #include <vtkMultiBlockDataSet.h>
+#include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
@@ -215,6 +216,23 @@ Ptr<vtkUnstructuredGrid> to_vtk_grid(const HexMesh& mesh, const std::vector<Name
 }  // namespace
 
 namespace {
+// VTK 9.1's Exodus writer allocates its node and element id maps (when it writes sets) and never
+// frees them (LeakSanitizer: 0.7 MB per 10k hexes); this subclass frees them.
+class ExodusWriter : public vtkExodusIIWriter {
+ public:
+  static ExodusWriter* New();
+  vtkTypeMacro(ExodusWriter, vtkExodusIIWriter);
+
+ protected:
+  ExodusWriter() = default;
+  ~ExodusWriter() override {
+    delete LocalNodeIdMap;
+    delete LocalElementIdMap;
+    LocalNodeIdMap = LocalElementIdMap = nullptr;
+  }
+};
+vtkStandardNewMacro(ExodusWriter);
+
 // Gmsh 4.1 ASCII: one volume entity holding all nodes and all hexahedra (element type 5).
 void write_gmsh(const std::filesystem::path& tmp, const HexMesh& mesh) {
   std::ofstream out(tmp);
@@ -333,7 +351,7 @@ void write_grid(const std::filesystem::path& path, vtkDataObject* grid) {
     } else if (ext == ".vtk") {
       run(Ptr<vtkUnstructuredGridWriter>::New(), [](vtkUnstructuredGridWriter& w) { w.SetFileTypeToBinary(); });
     } else {
-      run(Ptr<vtkExodusIIWriter>::New(), [](vtkExodusIIWriter& w) { w.WriteAllTimeStepsOff(); });
+      run(Ptr<ExodusWriter>::New(), [](vtkExodusIIWriter& w) { w.WriteAllTimeStepsOff(); });
     }
     if (!ok || !messages.empty())
       throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(),
