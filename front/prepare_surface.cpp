@@ -191,10 +191,14 @@ double median_edge_length(const SurfaceMesh& mesh) {
   return lengths[lengths.size() / 2];
 }
 
-double default_size(const SurfaceMesh& mesh) {
+double bounding_diagonal(const SurfaceMesh& mesh) {
   OpenMesh::Vec3d lo(1e300, 1e300, 1e300), hi = -lo;
   for (auto v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
-  return std::max(median_edge_length(mesh), (hi - lo).norm() / 60.0);
+  return (hi - lo).norm();
+}
+
+double default_size(const SurfaceMesh& mesh) {
+  return std::max(median_edge_length(mesh), bounding_diagonal(mesh) / 60.0);
 }
 
 std::size_t count_self_intersections(const SurfaceMesh& triangles) {

@@ -31,6 +31,9 @@ struct PreparedSurface {
 /// The median length of the surface's edges.
 double median_edge_length(const SurfaceMesh& mesh);
 
+/// The length of the diagonal of the surface's axis-aligned bounding box.
+double bounding_diagonal(const SurfaceMesh& mesh);
+
 /// The h used when none is given: the median edge length, but not below 1/60 of the bounding
 /// box's diagonal — a finely scanned surface would otherwise ask for millions of hexes.
 double default_size(const SurfaceMesh& mesh);

@@ -26,12 +26,6 @@ double enclosed_volume(const SurfaceMesh& m) {
   return v;
 }
 
-double diagonal(const SurfaceMesh& m) {
-  OpenMesh::Vec3d lo(1e300, 1e300, 1e300), hi = -lo;
-  for (auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
-  return (hi - lo).norm();
-}
-
 // The boundary quads of a hex mesh as a triangle surface (each quad split along a diagonal).
 SurfaceMesh boundary_surface(const HexMesh& mesh) {
   SurfaceMesh m;
@@ -101,7 +95,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   r.surface_triangles = surface.mesh.n_faces();
   for (char f : surface.feature_edge) r.surface_features += f;
   r.input_volume = enclosed_volume(input);
-  r.bounding_diagonal = diagonal(input);
+  r.bounding_diagonal = front::bounding_diagonal(input);
 
   stage("layers");
   front::Layers layers = front::plaster_layers(surface, options.layers, &input);
