@@ -226,8 +226,7 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
   // Each layer is built and judged once: the automatic mode's look-ahead (does one more layer
   // leave room for the core?) is the next iteration's candidate.
   struct Candidate {
-    std::vector<Vec3> points;
-    std::vector<Hex> hexes;
+    HexMesh mesh;  ///< everything so far plus the layer
     Front front;
     std::string poor;       ///< why the layer's hexes are not acceptable, or empty
     std::string collision;  ///< why its front would collide, or empty
@@ -235,30 +234,27 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     bool ok() const { return poor.empty() && collision.empty(); }
     const std::string& reason() const { return poor.empty() ? collision : poor; }
   };
-  const auto build_layer = [&](const std::vector<Vec3>& points, const std::vector<Hex>& hexes,
-                               const Front& from) {
-    Candidate c{points, hexes, {}, {}, {}, 0};
-    c.front = advance_layer(from, c.points, c.hexes, options);
+  const auto build_layer = [&](const HexMesh& before, const Front& from) {
+    Candidate c{before, {}, {}, {}, 0};
+    std::vector<Vec3>& points = c.mesh.points;
+    c.front = advance_layer(from, points, c.mesh.hexes, options);
     // Smooth the new nodes against the fixed older ones before judging the layer: next to a
     // sharp edge the offset of a thin boundary quad is a tall, slanted hex (scaled Jacobian
     // ~0.07 on a CAD bracket) that moving its top nodes repairs (to ~0.2) — one bad spot would
     // otherwise refuse the whole layer.
     if (options.smooth_layers) {
-      HexMesh grown{std::move(c.points), std::move(c.hexes)};
-      std::vector<char> mobility(grown.points.size(), kFixed);
-      std::fill(mobility.begin() + static_cast<std::ptrdiff_t>(points.size()), mobility.end(), kFree);
-      optimise(grown, mobility);
-      c.points = std::move(grown.points);
-      c.hexes = std::move(grown.hexes);
+      std::vector<char> mobility(points.size(), kFixed);
+      std::fill(mobility.begin() + static_cast<std::ptrdiff_t>(before.points.size()), mobility.end(), kFree);
+      optimise(c.mesh, mobility);
       // The void fill splits the front's triangles at their mids and centres, so those go back
       // to the edge midpoints and centroids of the smoothed corners.
       for (std::size_t t = 0; t < c.front.corners.size(); ++t) {
         const auto& k = c.front.corners[t];
-        for (int e = 0; e < 3; ++e) c.points[c.front.mids[t][e]] = 0.5 * (c.points[k[e]] + c.points[k[(e + 1) % 3]]);
-        c.points[c.front.centres[t]] = (c.points[k[0]] + c.points[k[1]] + c.points[k[2]]) / 3.0;
+        for (int e = 0; e < 3; ++e) points[c.front.mids[t][e]] = 0.5 * (points[k[e]] + points[k[(e + 1) % 3]]);
+        points[c.front.centres[t]] = (points[k[0]] + points[k[1]] + points[k[2]]) / 3.0;
       }
     }
-    const HexMesh layer{c.points, {c.hexes.begin() + hexes.size(), c.hexes.end()}};
+    const HexMesh layer{points, {c.mesh.hexes.begin() + before.hexes.size(), c.mesh.hexes.end()}};
     const QualitySummary q = summarize_quality(layer);
     if (q.inverted)
       c.poor = std::to_string(q.inverted) + " hexes of the layer would be inverted";
@@ -267,7 +263,7 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     else if (automatic && q.mean_scaled_jacobian < options.min_mean_scaled_jacobian)
       c.poor = fmt::format("the layer's mean scaled Jacobian would be {:.3f}, below {}: no better than "
                            "the core it would squeeze", q.mean_scaled_jacobian, options.min_mean_scaled_jacobian);
-    const SurfaceMesh inner = front_surface(c.front, c.points), outer = front_surface(from, c.points);
+    const SurfaceMesh inner = front_surface(c.front, points), outer = front_surface(from, points);
     if (count_self_intersections(inner) > 0)
       c.collision = "the fronts would collide (the new front self-intersects)";
     else if (surfaces_intersect(inner, outer))
@@ -275,11 +271,10 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     // Element level: new hexes overlapping hexes they share no node with (another part of the
     // front, an older layer), from the BVH; the checks above see only the fronts' faces. Such a
     // layer is refused itself, but does not count as "no room" for the layer before it.
-    const HexMesh grown{c.points, c.hexes};
-    const std::vector<HexCollision> overlaps = find_collisions(grown, hexes.size());
+    const std::vector<HexCollision> overlaps = find_collisions(c.mesh, before.hexes.size());
     c.collisions = overlaps.size();
     if (c.poor.empty() && !overlaps.empty()) {
-      const Vec3 at = hex_centre(hex_points(grown, overlaps[0].a));
+      const Vec3 at = hex_centre(hex_points(c.mesh, overlaps[0].a));
       c.poor = fmt::format("{} pairs of hexes would overlap (first near ({:.4g}, {:.4g}, {:.4g}))",
                            overlaps.size(), at.x(), at.y(), at.z());
     }
@@ -288,7 +283,7 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
 
   std::string reason = "no layers requested";
   std::optional<Candidate> next;
-  if (limit > 0) next = build_layer(out.mesh.points, out.mesh.hexes, out.inner);
+  if (limit > 0) next = build_layer(out.mesh, out.inner);
   for (int layer = 1; next && layer <= limit; ++layer) {
     if (!next->ok()) {
       reason = next->reason();
@@ -296,17 +291,16 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
       break;
     }
     std::optional<Candidate> after;
-    if (automatic || layer < limit) after = build_layer(next->points, next->hexes, next->front);
+    if (automatic || layer < limit) after = build_layer(next->mesh, next->front);
     // Automatic mode keeps room for the core: a further layer must not make the fronts collide.
     if (automatic && !after->collision.empty()) {
       reason = "no room for the core after one more layer: " + after->collision;
       out.collisions = after->collisions;
       break;
     }
-    out.hexes_per_layer.push_back(next->hexes.size() - out.mesh.hexes.size());
-    out.hex_layer.resize(next->hexes.size(), layer);
-    out.mesh.points = std::move(next->points);
-    out.mesh.hexes = std::move(next->hexes);
+    out.hexes_per_layer.push_back(next->mesh.hexes.size() - out.mesh.hexes.size());
+    out.hex_layer.resize(next->mesh.hexes.size(), layer);
+    out.mesh = std::move(next->mesh);
     out.inner = std::move(next->front);
     next = std::move(after);
     if (layer == limit) reason = "layer limit reached";

@@ -1,6 +1,8 @@
 // The CLI's subcommands: each registers its options on the app and runs when selected.
 #pragma once
 
+#include "front/prepare_surface.h"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -18,6 +20,10 @@ Action add_mesh_command(CLI::App& app);
 
 /// `plaster surface IN -o OUT [--size h] [--feature-angle a] [--quads]`.
 Action add_surface_command(CLI::App& app);
+
+/// The surface-preparation options `plaster mesh` and `plaster surface` share: --size and
+/// --feature-angle, written into `options`.
+void add_surface_options(CLI::App& sub, front::SurfaceOptions& options);
 
 /// `plaster merge PAIR -o MERGED [--json]`.
 Action add_merge_command(CLI::App& app);

@@ -88,10 +88,7 @@ Action add_mesh_command(CLI::App& app) {
       "mesh is smoothed and self-checked, and only a mesh that passes is written.");
   sub->add_option("IN", o->input, "closed surface")->required();
   sub->add_option("-o,--output", o->output, "hex mesh: .vtu .vtk (with quality arrays), .exo (Exodus II), .msh (Gmsh 4.1), .inp (Abaqus C3D8)")->required();
-  sub->add_option("--size", o->mesh.surface.size, "target edge length h (default: the median input edge, but at least 1/60 of the bounding-box diagonal)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--feature-angle", o->mesh.surface.feature_angle, "sharp-edge angle in degrees (default 40)")
-      ->check(CLI::Range(0.0, 180.0));
+  add_surface_options(*sub, o->mesh.surface);
   sub->add_option("--layers", o->mesh.layers.max_layers,
                   "number of hex layers (default: automatic, until the fronts would collide, a layer "
                   "would be poor, or no room is left for the core)")

@@ -29,6 +29,16 @@ void write_polygon_surface(const std::string& path, const SurfaceMesh& mesh) {
 }
 }  // namespace
 
+void add_surface_options(CLI::App& sub, front::SurfaceOptions& options) {
+  sub.add_option("--size", options.size,
+                 "target edge length h (default: the median input edge, but at least 1/60 of the "
+                 "bounding-box diagonal)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option("--feature-angle", options.feature_angle,
+                 "dihedral angle in degrees above which an edge is kept as a sharp feature (default 40)")
+      ->check(CLI::Range(0.0, 180.0));
+}
+
 Action add_surface_command(CLI::App& app) {
   struct Options {
     std::string input, output;
@@ -44,11 +54,7 @@ Action add_surface_command(CLI::App& app) {
       "triangulated first.");
   sub->add_option("IN", o->input, "closed surface")->required();
   sub->add_option("-o,--output", o->output, "prepared surface (.off .stl .obj .ply .vtu)")->required();
-  sub->add_option("--size", o->surface.size, "target edge length h (default: the median input edge, but at least 1/60 of the bounding-box diagonal)")
-      ->check(CLI::PositiveNumber);
-  sub->add_option("--feature-angle", o->surface.feature_angle,
-                  "dihedral angle in degrees above which an edge is kept as a sharp feature")
-      ->check(CLI::Range(0.0, 180.0));
+  add_surface_options(*sub, o->surface);
   sub->add_option("--iterations", o->surface.iterations, "remeshing iterations")->check(CLI::Range(0, 100));
   sub->add_flag("--quads", o->quads, "write the quad front instead of the triangles (not .stl)");
   sub->add_flag("-q,--quiet", o->quiet, "no summary on stderr");
