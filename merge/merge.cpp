@@ -87,47 +87,44 @@ const std::array<std::array<int, 4>, 24>& face_pairings() {
 }
 
 namespace {
-// The merge as a small mesh: points, cells, and which points are free. Evaluates Σ U and its
-// gradient restricted to the free points, without allocating.
+// The merge as a small mesh: the cells that touch a free point, each with its current corner
+// positions and the (corner, free index) of its moving corners. Evaluates Σ U and its gradient
+// restricted to the free points without gathering or allocating: set() writes the free points
+// straight into the cells that hold them.
 struct NodeSystem {
-  std::vector<Vec3>& points;
-  const std::vector<Hex>& cells;
-  const std::vector<int>& free_nodes;
-  std::vector<int> slot;                 // point → index in free_nodes, or −1
-  std::vector<std::size_t> active;       // cells touching a free node
-  std::vector<CellEnergy> energies;      // parallel to active
+  struct ActiveCell {
+    CellEnergy energy;
+    HexPoints x;
+    std::array<std::array<int, 2>, 8> moving;  // (corner, index in free_nodes)
+    int n_moving;
+  };
+  std::vector<ActiveCell> active;
 
-  NodeSystem(std::vector<Vec3>& p, const std::vector<Hex>& c, const std::vector<ReferenceCell>& r,
-             const std::vector<int>& f, double c1)
-      : points(p), cells(c), free_nodes(f), slot(p.size(), -1) {
-    for (std::size_t i = 0; i < f.size(); ++i) slot[f[i]] = static_cast<int>(i);
-    for (std::size_t k = 0; k < c.size(); ++k) {
-      int moving[8], n = 0;
-      for (int i = 0; i < 8; ++i)
-        if (slot[c[k][i]] >= 0) moving[n++] = i;
-      if (n == 0) continue;
-      active.push_back(k);
-      energies.emplace_back(r[k], gather(k), moving, n, c1);
+  NodeSystem(const std::vector<Vec3>& points, const std::vector<Hex>& cells,
+             const std::vector<ReferenceCell>& references, const std::vector<int>& free_nodes,
+             double c1) {
+    std::vector<int> slot(points.size(), -1);  // point → index in free_nodes, or −1
+    for (std::size_t i = 0; i < free_nodes.size(); ++i) slot[free_nodes[i]] = static_cast<int>(i);
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      std::array<std::array<int, 2>, 8> moving;
+      int corners[8], n = 0;
+      HexPoints x;
+      for (int i = 0; i < 8; ++i) {
+        x.col(i) = points[cells[k][i]];
+        if (const int s = slot[cells[k][i]]; s >= 0) moving[n] = {i, s}, corners[n++] = i;
+      }
+      if (n > 0) active.push_back({CellEnergy(references[k], x, corners, n, c1), x, moving, n});
     }
   }
 
   void set(const Eigen::VectorXd& v) {
-    for (std::size_t i = 0; i < free_nodes.size(); ++i) points[free_nodes[i]] = v.segment<3>(3 * i);
-  }
-  Eigen::VectorXd get() const {
-    Eigen::VectorXd v(3 * free_nodes.size());
-    for (std::size_t i = 0; i < free_nodes.size(); ++i) v.segment<3>(3 * i) = points[free_nodes[i]];
-    return v;
-  }
-  HexPoints gather(std::size_t k) const {
-    HexPoints x;
-    for (int i = 0; i < 8; ++i) x.col(i) = points[cells[k][i]];
-    return x;
+    for (ActiveCell& c : active)
+      for (int m = 0; m < c.n_moving; ++m) c.x.col(c.moving[m][0]) = v.segment<3>(3 * c.moving[m][1]);
   }
   double energy() const {
     double total = 0;
-    for (std::size_t j = 0; j < active.size(); ++j) {
-      const double u = energies[j].energy(gather(active[j]));
+    for (const ActiveCell& c : active) {
+      const double u = c.energy.energy(c.x);
       if (u == kMaxEnergy) return kMaxEnergy;
       total += u;
     }
@@ -137,31 +134,32 @@ struct NodeSystem {
     grad.setZero();
     double total = 0;
     HexPoints g;
-    for (std::size_t j = 0; j < active.size(); ++j) {
-      const Hex& cell = cells[active[j]];
-      const double u = energies[j].energy_and_gradient(gather(active[j]), g);
+    for (const ActiveCell& c : active) {
+      const double u = c.energy.energy_and_gradient(c.x, g);
       if (u == kMaxEnergy) return kMaxEnergy;
       total += u;
-      for (int i = 0; i < 8; ++i)  // eq. 41: a node's gradient sums over the cells touching it
-        if (const int s = slot[cell[i]]; s >= 0) grad.segment<3>(3 * s) += g.col(i);
+      for (int m = 0; m < c.n_moving; ++m)  // eq. 41: a node's gradient sums over its cells
+        grad.segment<3>(3 * c.moving[m][1]) += g.col(c.moving[m][0]);
     }
     return total;
   }
   // Central differences of energy(), for the benchmark's comparison and the tests.
-  double energy_and_fd_gradient(Eigen::VectorXd& grad, double h) {
+  double energy_and_fd_gradient(Eigen::VectorXd v, Eigen::VectorXd& grad, double h) {
+    set(v);
     const double e = energy();
     if (e == kMaxEnergy) return e;
-    for (std::size_t i = 0; i < free_nodes.size(); ++i)
-      for (int a = 0; a < 3; ++a) {
-        double& c = points[free_nodes[i]](a);
-        const double c0 = c;
-        c = c0 + h;
-        const double up = energy();
-        c = c0 - h;
-        const double down = energy();
-        c = c0;
-        grad(3 * i + a) = (up == kMaxEnergy || down == kMaxEnergy) ? 0.0 : (up - down) / (2 * h);
-      }
+    for (Eigen::Index i = 0; i < v.size(); ++i) {
+      const double c0 = v(i);
+      v(i) = c0 + h;
+      set(v);
+      const double up = energy();
+      v(i) = c0 - h;
+      set(v);
+      const double down = energy();
+      v(i) = c0;
+      grad(i) = (up == kMaxEnergy || down == kMaxEnergy) ? 0.0 : (up - down) / (2 * h);
+    }
+    set(v);
     return e;
   }
 };
@@ -175,15 +173,17 @@ CgResult optimise_nodes(std::vector<Vec3>& points, const std::vector<Hex>& cells
   for (const ReferenceCell& r : references) size = std::max(size, cell_size(r.X));
   const double fd_step = 1e-6 * size;
   const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& grad) {
+    if (options.finite_difference_gradient) return system.energy_and_fd_gradient(v, grad, fd_step);
     system.set(v);
-    return options.finite_difference_gradient ? system.energy_and_fd_gradient(grad, fd_step)
-                                              : system.energy_and_gradient(grad);
+    return system.energy_and_gradient(grad);
   };
   CgOptions cg = options.cg;
   cg.initial_step *= 0.01 * size;  // first trial moves the nodes by ~1% of the cell size
-  Eigen::VectorXd v = system.get();
+  Eigen::VectorXd v(3 * free_nodes.size());
+  for (std::size_t i = 0; i < free_nodes.size(); ++i) v.segment<3>(3 * i) = points[free_nodes[i]];
   CgResult result = minimise_fletcher_reeves(objective, v, cg);
-  system.set(v);  // the last accepted (feasible) point
+  // The last accepted (feasible) point.
+  for (std::size_t i = 0; i < free_nodes.size(); ++i) points[free_nodes[i]] = v.segment<3>(3 * i);
   return result;
 }
 

@@ -9,29 +9,6 @@
 
 namespace plaster::merge {
 
-std::optional<ReferenceCell> make_reference_cell(const HexPoints& X) {
-  if (!corners_positive(X)) return std::nullopt;
-  // ∂N/∂ξ at the 8 Gauss points, the same for every cell.
-  static const std::array<Eigen::Matrix<double, 8, 3>, 8> derivatives = [] {
-    std::array<Eigen::Matrix<double, 8, 3>, 8> d;
-    for (int g = 0; g < 8; ++g) d[g] = shape_derivatives(gauss_points()[g]);
-    return d;
-  }();
-  ReferenceCell ref;
-  ref.X = X;
-  for (int g = 0; g < 8; ++g) {
-    const Eigen::Matrix<double, 8, 3>& dn = derivatives[g];
-    const Mat3 J = X * dn;
-    const double det = J.determinant();
-    if (!(det > 0)) return std::nullopt;
-    const Eigen::Matrix<double, 8, 3> G = dn * J.inverse();  // row i = (∂N_i/∂X)ᵀ
-    for (int i = 0; i < 8; ++i)
-      for (int b = 0; b < 3; ++b) ref.gradients[i][b][g] = G(i, b);
-    ref.weights[g] = det;
-  }
-  return ref;
-}
-
 namespace {
 // The neighbours kHexCornerNeighbours[c][k] of every corner c at once: lane c of the result holds
 // lane kHexCornerNeighbours[c][k] of v.
@@ -67,6 +44,14 @@ GaussLanes lane_sums(const GaussLanes (&v)[8]) {
   return __builtin_shufflevector(s[0], s[1], 0, 8, 2, 10, 4, 12, 6, 14) +
          __builtin_shufflevector(s[0], s[1], 1, 9, 3, 11, 5, 13, 7, 15);
 }
+
+// Cofactors cof_ab = ∂(det M)/∂M_ab of a row-major 3×3 matrix per lane, so det M = Σ_b M_0b cof_0b
+// and M⁻¹ = cofᵀ / det M.
+std::array<GaussLanes, 9> cofactors(const std::array<GaussLanes, 9>& M) {
+  return {M[4] * M[8] - M[5] * M[7], M[5] * M[6] - M[3] * M[8], M[3] * M[7] - M[4] * M[6],
+          M[2] * M[7] - M[1] * M[8], M[0] * M[8] - M[2] * M[6], M[1] * M[6] - M[0] * M[7],
+          M[1] * M[5] - M[2] * M[4], M[2] * M[3] - M[0] * M[5], M[0] * M[4] - M[1] * M[3]};
+}
 }  // namespace
 
 bool corners_positive(const HexPoints& x) {
@@ -90,6 +75,37 @@ bool corners_positive(const HexPoints& x) {
   const GaussLanes det = e0[0] * (e1[1] * e2[2] - e1[2] * e2[1]) + e0[1] * (e1[2] * e2[0] - e1[0] * e2[2]) +
                      e0[2] * (e1[0] * e2[1] - e1[1] * e2[0]);
   return all_positive(det);
+}
+
+std::optional<ReferenceCell> make_reference_cell(const HexPoints& X) {
+  if (!corners_positive(X)) return std::nullopt;
+  // ∂N_i/∂ξ_c at the 8 Gauss points (one per lane), the same for every cell.
+  static const auto derivatives = [] {
+    std::array<std::array<GaussLanes, 3>, 8> d;
+    for (int g = 0; g < 8; ++g) {
+      const Eigen::Matrix<double, 8, 3> dn = shape_derivatives(gauss_points()[g]);
+      for (int i = 0; i < 8; ++i)
+        for (int c = 0; c < 3; ++c) d[i][c][g] = dn(i, c);
+    }
+    return d;
+  }();
+  // All Gauss points at once: J_ref = X ∂N/∂ξ, then G_i = J_ref⁻ᵀ ∂N_i/∂ξ with J⁻¹ = cofᵀ/det.
+  std::array<GaussLanes, 9> J{};
+  for (int i = 0; i < 8; ++i)
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) J[3 * a + c] += X(a, i) * derivatives[i][c];
+  const std::array<GaussLanes, 9> cof = cofactors(J);
+  const GaussLanes det = J[0] * cof[0] + J[1] * cof[1] + J[2] * cof[2];
+  if (!all_positive(det)) return std::nullopt;
+  ReferenceCell ref;
+  ref.X = X;
+  ref.weights = det;
+  const GaussLanes inverse_det = 1.0 / det;
+  for (int i = 0; i < 8; ++i)
+    for (int b = 0; b < 3; ++b)
+      ref.gradients[i][b] = (derivatives[i][0] * cof[3 * b] + derivatives[i][1] * cof[3 * b + 1] +
+                             derivatives[i][2] * cof[3 * b + 2]) * inverse_det;
+  return ref;
 }
 
 namespace {
@@ -139,11 +155,7 @@ double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient) const {
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) F[3 * a + b] += u(a) * ref_->gradients[i][b];
   }
-  // Cofactors cof_ab = ∂(det F)/∂F_ab, so det F = Σ_b F_0b cof_0b and F⁻ᵀ = cof / det F.
-  const std::array<GaussLanes, 9> cof = {
-      F[4] * F[8] - F[5] * F[7], F[5] * F[6] - F[3] * F[8], F[3] * F[7] - F[4] * F[6],
-      F[2] * F[7] - F[1] * F[8], F[0] * F[8] - F[2] * F[6], F[1] * F[6] - F[0] * F[7],
-      F[1] * F[5] - F[2] * F[4], F[2] * F[3] - F[0] * F[5], F[0] * F[4] - F[1] * F[3]};
+  const std::array<GaussLanes, 9> cof = cofactors(F);  // F⁻ᵀ = cof / det F
   const GaussLanes J = F[0] * cof[0] + F[1] * cof[1] + F[2] * cof[2];
   if (!all_positive(J)) return kMaxEnergy;
   const GaussLanes r = inverse_cube_root(J);
