@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -172,8 +173,18 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
                                       .vertex_is_constrained_map(on_feature)
                                       .edge_is_constrained_map(feature));
     m.collect_garbage();
+    // Feature details far below h (a CAD step of 0.01 h between two feature corners) survive the
+    // remesher as needles and caps, and the hexes next to them are nearly flat (a scaled
+    // Jacobian of 4e-6 on a CAD housing). Needles (longest/shortest edge > 4) lose their short
+    // edge if it is at most 0.2 h and caps (an angle > 160°) of height up to 0.05 h are flipped,
+    // features or not — the surface moves by no more than that — and sharp edges are found again.
+    PMP::experimental::remove_almost_degenerate_faces(
+        faces(m), m, std::cos(160.0 * CGAL_PI / 180.0), 4.0, 0.2 * out.size,
+        CGAL::parameters::flip_triangle_height_threshold(0.05 * out.size));
+    m.collect_garbage();
+    PMP::detect_sharp_edges(m, options.feature_angle, feature);
     if (PMP::does_self_intersect(m))
-      throw std::runtime_error(fmt::format(
+      throw SizeTooCoarse(fmt::format(
           "{}: remeshing to size {:.4g} made the surface self-intersect (thin walls or gaps "
           "below the size); use a smaller --size",
           name, out.size));

@@ -43,7 +43,7 @@ double default_size(const SurfaceMesh& mesh);
 /// bounds a volume (outer shells outward, nested cavities inward: an inside-out input is flipped,
 /// not refused), detects sharp edges, and remeshes isotropically to h keeping feature curves
 /// (feature vertices slide along them, feature corners stay). `name` prefixes messages.
-/// Throws std::runtime_error if the remeshed surface self-intersects (h too coarse for the part).
+/// Throws SizeTooCoarse if the remeshed surface self-intersects (h too coarse for the part).
 PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& options,
                                 const std::string& name);
 
