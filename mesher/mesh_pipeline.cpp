@@ -64,10 +64,16 @@ std::size_t flatten_front_nodes_of_inverted_hexes(HexMesh& mesh, const front::Fr
   }
   return moved.size();
 }
-}  // namespace
 
-MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
-                        const Progress& progress) {
+// Upper-end estimate of the hex count at size h: the whole volume in tets of edge h
+// (h³/(6√2) each), 4 hexes per tet.
+double estimated_hexes(const SurfaceMesh& input, double size) {
+  return 4.0 * std::abs(enclosed_volume(input)) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
+}
+
+// The whole pipeline at one size.
+MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, double size,
+                        const std::string& name, const Progress& progress) {
   MeshResult r;
   auto clock = std::chrono::steady_clock::now();
   const auto stage = [&](const std::string& next) {
@@ -80,16 +86,16 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     }
   };
 
-  const double size = options.surface.size > 0 ? options.surface.size : front::default_size(input);
-  // Upper-end estimate: the whole volume in tets of edge h (l³/(6√2) each), 4 hexes per tet.
-  const double estimate = 4.0 * std::abs(enclosed_volume(input)) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
+  const double estimate = estimated_hexes(input, size);
   if (estimate > static_cast<double>(options.max_hexes))
     throw InputError(fmt::format("{}: at size {:.4g} the mesh would have about {:.3g} hexes, more than the "
                                  "limit of {} (--max-hexes); use a larger --size",
                                  name, size, estimate, options.max_hexes));
 
   stage("surface");
-  const front::PreparedSurface surface = front::prepare_surface(input, options.surface, name);
+  front::SurfaceOptions surface_options = options.surface;
+  surface_options.size = size;
+  const front::PreparedSurface surface = front::prepare_surface(input, surface_options, name);
   r.warnings = surface.warnings;
   r.size = surface.size;
   r.surface_triangles = surface.mesh.n_faces();
@@ -137,18 +143,49 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
 
   stage("check");
   r.check = check_mesh(r.mesh);
-  if (!r.check.ok) throw std::runtime_error(fmt::format("{}: self-check failed: {}", name, r.check.reason));
+  if (!r.check.ok) throw SelfCheckFailed(fmt::format("{}: self-check failed: {}", name, r.check.reason));
   if (!options.shell_only) {
     r.boundary_distance = front::two_sided_distance(boundary_surface(r.mesh), input, 0.1 * r.size);
     const double tolerance = std::max(0.005 * r.bounding_diagonal, 0.3 * r.size);
     if (r.boundary_distance > tolerance)
-      throw std::runtime_error(fmt::format("{}: self-check failed: the mesh boundary is {:.4g} from the input "
+      throw SizeTooCoarse(fmt::format("{}: self-check failed: the mesh boundary is {:.4g} from the input "
                                            "surface (tolerance {:.4g}); the part has curves too tight for "
                                            "size {:.4g}: try a smaller --size",
                                            name, r.boundary_distance, tolerance, r.size));
   }
   stage("");
   return r;
+}
+}  // namespace
+
+MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
+                        const Progress& progress) {
+  if (options.surface.size > 0) return mesh_at_size(input, options, options.surface.size, name, progress);
+  // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
+  // fails its check, which in practice happens where h is coarse for a detail), 0.7 of it, up to
+  // three times within --max-hexes — a user who did not choose h expects a mesh, not advice.
+  const double first = front::default_size(input);
+  double size = first;
+  std::string first_reason;
+  for (int attempt = 0;; ++attempt) {
+    std::string reason;
+    try {
+      MeshResult r = mesh_at_size(input, options, size, name, progress);
+      if (attempt > 0)
+        r.warnings.insert(r.warnings.begin(),
+                          fmt::format("{}: meshed at size {:.4g}: the default size {:.4g} was too coarse ({})", name,
+                                      size, first, first_reason));
+      return r;
+    } catch (const MeshingFailure& e) {
+      reason = e.what();
+    }
+    // The reason without the file name that starts every message.
+    if (first_reason.empty()) first_reason = reason.substr(std::min(reason.size(), name.size() + 2));
+    const double next = 0.7 * size;
+    if (attempt == 3 || estimated_hexes(input, next) > static_cast<double>(options.max_hexes))
+      throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", reason, first, size));
+    size = next;
+  }
 }
 
 }  // namespace plaster::mesher

@@ -1,6 +1,8 @@
 // TetGen void fill and conformal tet → 4 hex split (see void_fill.h).
 #include "mesher/void_fill.h"
 
+#include "mesher/core/error.h"
+
 #include <fmt/format.h>
 #include <tetgen.h>
 
@@ -120,10 +122,10 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   try {
     tetrahedralize(switches.data(), &in, &result);
   } catch (int code) {
-    throw std::runtime_error(fmt::format("{}: TetGen could not fill the void: {}", name, tetgen_reason(code)));
+    throw MeshingFailure(fmt::format("{}: TetGen could not fill the void: {}", name, tetgen_reason(code)));
   }
   if (result.numberoftetrahedra <= 0)
-    throw std::runtime_error(fmt::format("{}: TetGen produced no tetrahedra", name));
+    throw MeshingFailure(fmt::format("{}: TetGen produced no tetrahedra", name));
   out.tetrahedra = static_cast<std::size_t>(result.numberoftetrahedra);
 
   // TetGen keeps the input points first (-Y adds none on the boundary); new ones are interior.

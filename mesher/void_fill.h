@@ -23,7 +23,7 @@ struct VoidFill {
 /// tet (a,b,c,d) becomes 4 hexes (corner, 3 edge mids, 3 face centres, tet centre); on front
 /// triangles the front's own mid and centre nodes are used, so the result conforms to the layers;
 /// interior edges and faces get one node each. Appends points and hexes to `mesh`.
-/// Throws std::runtime_error naming TetGen's reason (and where, when it says) on failure.
+/// Throws MeshingFailure naming TetGen's reason (and where, when it says) on failure.
 VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& name);
 
 }  // namespace plaster::mesher

@@ -5,6 +5,7 @@
 #include "tests/support/run_command.h"
 #include "tests/support/vtk_reference.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -241,4 +242,37 @@ TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
   EXPECT_EQ(ind.overshared_faces, 0u);
   EXPECT_NEAR(ind.volume, std::abs(surface_volume(io::read_surface(test::source("models/plate.stl")))),
               0.01 * ind.volume);
+}
+
+TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
+  // Two bodies far apart make the default size (from the bounding box) too coarse for the cone's
+  // Ø0.6 tip; without --size the mesher must find a size that works and say which.
+  const std::string input = test::source("tests/data/cone_and_cube.stl");
+  const double default_size = front::default_size(io::read_surface(input));
+  const fs::path out = test::scratch("cone_and_cube.vtu"), report = test::scratch("cone_and_cube.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + input + " -o " + out.string() +
+                                   " --report " + report.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  const double size = j["size"].get<double>();
+  EXPECT_LT(size, default_size);
+  EXPECT_NE(r.err.find(fmt::format("meshed at size {:.4g}", size)), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("too coarse"), std::string::npos) << r.err;
+  const Independent ind = check_file(out);
+  EXPECT_EQ(ind.non_positive, 0u);
+  EXPECT_EQ(ind.overshared_faces, 0u);
+  EXPECT_EQ(ind.open_boundary_edges, 0u);
+  EXPECT_NEAR(ind.volume, std::abs(surface_volume(io::read_surface(input))), 0.01 * ind.volume);
+}
+
+TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
+  // With --size the user's choice stands: no retry, exit 1 with the reason, no file.
+  const fs::path out = test::scratch("cone_too_coarse.vtu");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/cone.stl") +
+                                   " --size 1.2 -o " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("plaster: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("smaller --size"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }

@@ -1,4 +1,5 @@
-// plaster: command-line entry; exit 0 ok, 2 bad input (message names file and defect), 1 internal.
+// plaster: command-line entry; exit 0 ok, 2 bad input (message names file and defect), 1 meshing
+// failed (h too coarse, or an internal error).
 #include "mesher/cli/commands.h"
 #include "mesher/core/error.h"
 
@@ -42,6 +43,9 @@ int main(int argc, char** argv) {
   } catch (const plaster::InputError& e) {
     fmt::print(stderr, "plaster: error: {}\n", e.what());
     return 2;
+  } catch (const plaster::MeshingFailure& e) {
+    fmt::print(stderr, "plaster: error: {}\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "plaster: internal error: {}\n", e.what());
     return 1;

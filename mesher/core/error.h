@@ -1,4 +1,4 @@
-// Error types that decide the CLI's exit code: bad input (2) versus internal failure (1).
+// Error types that decide the CLI's exit code: bad input (2) versus meshing failure (1).
 #pragma once
 
 #include <stdexcept>
@@ -10,6 +10,24 @@ namespace plaster {
 /// and the defect; the CLI exits with code 2 and writes nothing.
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+/// The input is fine but no valid mesh came out at this h. The CLI exits with code 1 and the
+/// reason; `plaster mesh` without --size retries at a smaller h first.
+struct MeshingFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// h is too coarse for a detail of the input (a thin wall the remeshed surface crosses, a curve
+/// the mesh boundary cannot follow within tolerance).
+struct SizeTooCoarse : MeshingFailure {
+  using MeshingFailure::MeshingFailure;
+};
+
+/// The mesh failed its own check (an inverted corner, a non-conforming face): it is not written.
+/// In practice this happens where h is coarse for a detail.
+struct SelfCheckFailed : MeshingFailure {
+  using MeshingFailure::MeshingFailure;
 };
 
 }  // namespace plaster
