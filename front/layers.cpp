@@ -9,6 +9,9 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -123,6 +126,68 @@ std::pair<Vec3, Vec3> offset_direction(const std::vector<Vec3>& sector_normals, 
   if (!d.allFinite() || d.norm() > 3.0 || d.dot(n) <= 0.3) return {n, n};
   return {d, n};
 }
+
+// Spreads the tangential shift that sharp features force on their offset nodes over the faces
+// next to them, so a face shrinks (or, at a concave edge, grows) as a whole instead of crushing
+// the rows next to the edge. The displacements δ_i = moved_i − old_i get a tangential part that
+// makes them discrete-harmonic: Σ_j (δ_j − δ_i) has no component along node i's free directions,
+// plus a weak spring (ε) to the plain offset so that a surface without features (nothing
+// forces a shift) stays put. First the nodes inside feature curves, along the curve over their
+// feature neighbours (curve ends fixed); then the nodes off features, in their tangent plane
+// over all neighbours (curves fixed). On a cube face this is the uniform shrinking of the face;
+// the few Jacobi sweeps it replaces left the first row at half its width after 3 layers.
+void relax_tangentially(const CornerFans& fans, const std::vector<Vec3>& points, const std::vector<Vec3>& normal,
+                        std::vector<Vec3>& moved) {
+  const std::size_t n = fans.nodes.size();
+  std::vector<Vec3> c(n);  // current displacement
+  const auto displacements = [&] {
+    for (std::size_t i = 0; i < n; ++i) c[i] = moved[i] - points[fans.nodes[i]];
+  };
+  // One solve: free nodes with their free directions (1 or 2 unit vectors) and neighbour lists.
+  const auto solve = [&](const std::vector<std::vector<Vec3>>& basis,
+                         const std::vector<std::vector<int>> CornerFans::*neighbours) {
+    constexpr double kSpring = 0.01;
+    std::vector<int> first(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) first[i + 1] = first[i] + static_cast<int>(basis[i].size());
+    if (first[n] == 0) return;
+    displacements();
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(first[n]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& around = (fans.*neighbours)[i];
+      for (std::size_t a = 0; a < basis[i].size(); ++a) {
+        const int row = first[i] + static_cast<int>(a);
+        entries.emplace_back(row, row, static_cast<double>(around.size()) + kSpring);
+        for (int v : around) {
+          const std::size_t j = fans.index.at(v);
+          rhs[row] += basis[i][a].dot(c[j] - c[i]);
+          for (std::size_t b = 0; b < basis[j].size(); ++b)
+            entries.emplace_back(row, first[j] + static_cast<int>(b), -basis[i][a].dot(basis[j][b]));
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> m(first[n], first[n]);
+    m.setFromTriplets(entries.begin(), entries.end());
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg(m);
+    cg.setTolerance(1e-8);
+    const Eigen::VectorXd y = cg.solve(rhs);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t a = 0; a < basis[i].size(); ++a) moved[i] += y[first[i] + static_cast<int>(a)] * basis[i][a];
+  };
+  std::vector<std::vector<Vec3>> along_curve(n), in_plane(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (fans.sectors[i] == 1) {
+      const Vec3 u = normal[i].unitOrthogonal();
+      in_plane[i] = {u, normal[i].cross(u)};
+    } else if (fans.sectors[i] == 2 && fans.feature_neighbours[i].size() == 2) {
+      const Vec3& a = points[fans.feature_neighbours[i][0]];
+      const Vec3& b = points[fans.feature_neighbours[i][1]];
+      along_curve[i] = {(b - a).normalized()};
+    }
+  }
+  solve(along_curve, &CornerFans::feature_neighbours);
+  solve(in_plane, &CornerFans::neighbours);
+}
 }  // namespace
 
 Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<Hex>& hexes,
@@ -158,28 +223,7 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
   }
   std::vector<Vec3> moved(n);
   for (std::size_t i = 0; i < n; ++i) moved[i] = points[fans.nodes[i]] - thickness[i] * direction[i];
-  // Tangential relaxation of the new layer, which spreads the shrinking of faces next to sharp
-  // edges over the whole face instead of crushing the first row: non-feature nodes drift
-  // towards their neighbours' centroid within the tangent plane, and nodes inside a feature curve
-  // (two feature neighbours) along the curve, towards the middle of their feature neighbours.
-  // Feature corners stay.
-  for (int step = 0; step < options.relaxation_steps; ++step) {
-    std::vector<Vec3> next = moved;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (fans.sectors[i] == 1) {
-        Vec3 c = Vec3::Zero();
-        for (int j : fans.neighbours[i]) c += moved[fans.index.at(j)];
-        const Vec3 delta = c / fans.neighbours[i].size() - moved[i];
-        next[i] = moved[i] + 0.5 * (delta - delta.dot(normal[i]) * normal[i]);
-      } else if (fans.feature_neighbours[i].size() == 2) {
-        const Vec3& a = moved[fans.index.at(fans.feature_neighbours[i][0])];
-        const Vec3& b = moved[fans.index.at(fans.feature_neighbours[i][1])];
-        const Vec3 along = (b - a).normalized();
-        next[i] = moved[i] + 0.5 * (0.5 * (a + b) - moved[i]).dot(along) * along;
-      }
-    }
-    moved = std::move(next);
-  }
+  relax_tangentially(fans, points, normal, moved);
 
   Front inner = front;
   std::map<int, int> new_id;  // old front node → its offset node

@@ -31,7 +31,6 @@ struct LayerOptions {
   /// degrade as a front closes in (a torus's tube shrinks); below ~0.6 a layer is no better than
   /// the tet-split core (mean ≈ 0.56) and only squeezes it.
   double min_mean_scaled_jacobian = 0.6;
-  int relaxation_steps = 2;      ///< tangential relaxation sweeps of each new layer
   bool smooth_layers = true;     ///< optimise each new layer's nodes (older nodes fixed) before judging it
 };
 
@@ -57,8 +56,9 @@ Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points,
 /// Offsets every front node inward: direction from the angle-weighted normals of the front
 /// sectors around each corner (sectors separated by feature edges; with several sectors d solves
 /// n_s·d = 1 in the least-squares sense, so the layer stays parallel to every face), thickness
-/// thickness_ratio × the local edge length smoothed over neighbours, tangential relaxation of
-/// non-feature nodes, then mids and centres at the new edge midpoints and centroids. Appends the
+/// thickness_ratio × the local edge length smoothed over neighbours, a harmonic tangential shift
+/// that spreads the squeeze next to sharp edges over whole faces (feature curve nodes slide along
+/// their curve, corners stay), then mids and centres at the new edge midpoints and centroids. Appends the
 /// new nodes to `points` and returns the new front and one hex per front quad (VTK order, the
 /// old front as bottom face).
 Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<Hex>& hexes,
