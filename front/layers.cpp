@@ -280,8 +280,11 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
   };
   const auto build_layer = [&](const HexMesh& before, const Front& from) {
     Candidate c{before, {}, {}, {}, 0};
-    std::vector<Vec3>& points = c.mesh.points;
-    c.front = advance_layer(from, points, c.mesh.hexes, options);
+    // The layer on its own (all points, its hexes): its new nodes are in no other hex, so
+    // smoothing and judging it need not look at the older layers.
+    HexMesh layer{std::move(c.mesh.points), {}};
+    std::vector<Vec3>& points = layer.points;
+    c.front = advance_layer(from, points, layer.hexes, options);
     // Smooth the new nodes against the fixed older ones before judging the layer: next to a
     // sharp edge the offset of a thin boundary quad is a tall, slanted hex (scaled Jacobian
     // ~0.07 on a CAD bracket) that moving its top nodes repairs (to ~0.2) — one bad spot would
@@ -289,7 +292,7 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     if (options.smooth_layers) {
       std::vector<char> mobility(points.size(), kFixed);
       std::fill(mobility.begin() + static_cast<std::ptrdiff_t>(before.points.size()), mobility.end(), kFree);
-      optimise(c.mesh, mobility);
+      optimise(layer, mobility);
       // The void fill splits the front's triangles at their mids and centres, so those go back
       // to the edge midpoints and centroids of the smoothed corners.
       for (std::size_t t = 0; t < c.front.corners.size(); ++t) {
@@ -298,8 +301,9 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
         points[c.front.centres[t]] = (points[k[0]] + points[k[1]] + points[k[2]]) / 3.0;
       }
     }
-    const HexMesh layer{points, {c.mesh.hexes.begin() + before.hexes.size(), c.mesh.hexes.end()}};
     const QualitySummary q = summarize_quality(layer);
+    c.mesh.points = std::move(layer.points);
+    c.mesh.hexes.insert(c.mesh.hexes.end(), layer.hexes.begin(), layer.hexes.end());
     if (q.inverted)
       c.poor = std::to_string(q.inverted) + " hexes of the layer would be inverted";
     else if (q.min_scaled_jacobian < options.min_scaled_jacobian)
@@ -307,7 +311,7 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     else if (automatic && q.mean_scaled_jacobian < options.min_mean_scaled_jacobian)
       c.poor = fmt::format("the layer's mean scaled Jacobian would be {:.3f}, below {}: no better than "
                            "the core it would squeeze", q.mean_scaled_jacobian, options.min_mean_scaled_jacobian);
-    const SurfaceMesh inner = front_surface(c.front, points), outer = front_surface(from, points);
+    const SurfaceMesh inner = front_surface(c.front, c.mesh.points), outer = front_surface(from, c.mesh.points);
     if (count_self_intersections(inner) > 0)
       c.collision = "the fronts would collide (the new front self-intersects)";
     else if (surfaces_intersect(inner, outer))
