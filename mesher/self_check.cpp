@@ -3,6 +3,7 @@
 
 #include "mesher/core/hex_element.h"
 #include "mesher/core/hex_faces.h"
+#include "mesher/core/quality.h"
 
 #include <fmt/format.h>
 
@@ -27,10 +28,16 @@ SelfCheck check_mesh(const HexMesh& mesh) {
       if (v < 0 || v >= static_cast<int>(mesh.points.size()))
         return fail(fmt::format("hex {} refers to missing node {}", c, v));
     const HexPoints x = hex_points(mesh, c);
-    for (int k = 0; k < 8; ++k)
-      if (!(corner_jacobian(x, k).determinant() > 0))
+    for (int k = 0; k < 8; ++k) {
+      const Mat3 a = corner_jacobian(x, k);
+      if (!(a.determinant() > 0))
         return fail(fmt::format("hex {} has a non-positive corner Jacobian at node {} ({:.6g}, {:.6g}, {:.6g})",
                                 c, h[k], x(0, k), x(1, k), x(2, k)));
+      if (const double sj = corner_scaled_jacobian(a); !(sj >= kMinCornerScaledJacobian))
+        return fail(fmt::format("hex {} has a flat corner (scaled Jacobian {:.3g}, below {}) at node {} "
+                                "({:.6g}, {:.6g}, {:.6g})",
+                                c, sj, kMinCornerScaledJacobian, h[k], x(0, k), x(1, k), x(2, k)));
+    }
     r.volume += hex_volume(x);
   }
   const std::vector<FaceUse> uses = sorted_face_uses(mesh);

@@ -14,8 +14,13 @@ struct SelfCheck {
   double volume = 0;           ///< Σ hex volumes
 };
 
+/// A corner flatter than this scaled Jacobian (angles of about half a degree) fails the check: its
+/// determinant is positive but within roundoff of zero (5e-15 was seen), and its condition number
+/// (over 100) is useless to a solver.
+constexpr double kMinCornerScaledJacobian = 0.01;
+
 /// Checks: every cell is a hexahedron with 8 distinct nodes; every corner Jacobian determinant is
-/// positive; every face is shared by one hex (boundary) or two (interior), never more, and an
+/// positive and its scaled Jacobian at least kMinCornerScaledJacobian; every face is shared by one hex (boundary) or two (interior), never more, and an
 /// interior face's two hexes see it with opposite orientation; the boundary quads form a closed
 /// surface (each boundary edge in exactly two boundary quads).
 SelfCheck check_mesh(const HexMesh& mesh);

@@ -44,6 +44,15 @@ TEST(SelfCheck, NamesEachDefect) {
   std::swap_ranges(inverted.hexes[1].begin(), inverted.hexes[1].begin() + 4, inverted.hexes[1].begin() + 4);
   EXPECT_NE(reason(inverted).find("non-positive corner Jacobian"), std::string::npos);
 
+  // A cube sheared until its edges meet at 0.3° (scaled Jacobian 1/√(1 + 200²)) is positive but
+  // flat: refused as such.
+  HexMesh flat = test::grid_mesh(1, 1, 1);
+  for (int k : {4, 5, 6, 7}) flat.points[flat.hexes[0][k]].x() += 200;
+  EXPECT_NE(reason(flat).find("flat corner"), std::string::npos);
+  HexMesh thin = test::grid_mesh(1, 1, 1);  // 0.05 thick: scaled Jacobian 1, an aspect ratio is no defect
+  for (int k : {4, 5, 6, 7}) thin.points[thin.hexes[0][k]].z() = 0.05;
+  EXPECT_TRUE(mesher::check_mesh(thin).ok);
+
   HexMesh doubled = test::grid_mesh(1, 1, 1);
   doubled.hexes.push_back(doubled.hexes[0]);  // two hexes on the same spot
   EXPECT_NE(reason(doubled).find("not seen oppositely"), std::string::npos);
