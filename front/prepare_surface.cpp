@@ -18,6 +18,7 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <fmt/format.h>
 
@@ -227,7 +228,12 @@ bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b) {
 
 double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing) {
   const CgalMesh ma = to_cgal(a), mb = to_cgal(b);
-  const auto np = CGAL::parameters::number_of_points_per_distance_unit(1.0 / spacing);
+  // CGAL 5.5 draws the sample points from generators seeded by the clock: the face samples
+  // from one seeded by random_seed, the edge samples from its default generator, which ignores
+  // it. Unseeded, a distance close to the tolerance passed or failed the self-check by chance;
+  // seeded both ways it is the same every run.
+  CGAL::get_default_random() = CGAL::Random(1);
+  const auto np = CGAL::parameters::number_of_points_per_distance_unit(1.0 / spacing).random_seed(1);
   return PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(ma, mb, np, np);
 }
 

@@ -56,7 +56,8 @@ std::size_t count_self_intersections(const SurfaceMesh& triangles);
 bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b);
 
 /// Symmetric (two-sided) distance between two triangle surfaces, sampled on both (CGAL's
-/// approximate Hausdorff distance with the given sample spacing).
+/// approximate Hausdorff distance with the given sample spacing, from a fixed seed: the same
+/// every run).
 double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing);
 
 /// Closest points on a triangle surface for many queries: a CGAL AABB tree built once (with its

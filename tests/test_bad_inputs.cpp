@@ -4,8 +4,13 @@
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <thread>
+#include <vector>
 
 using namespace plaster;
 namespace fs = std::filesystem;
@@ -91,13 +96,21 @@ TEST(BadHexMeshes, FuzzerFindingsAreRefused) {
 
 TEST(Determinism, SameInputGivesByteIdenticalOutput) {
   const fs::path a = test::scratch("a.vtu"), b = test::scratch("b.vtu");
+  std::vector<nlohmann::json> checks;
   for (const fs::path& out : {a, b}) {
-    const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/lbracket.stl") +
-                                     " -o " + out.string() + " --size 2 -q");
+    const fs::path report = out.string() + ".json";
+    // A curved part, so that the boundary distance depends on where the samples fall.
+    const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/torus.stl") +
+                                     " -o " + out.string() + " --size 1.5 -q --report " + report.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    checks.push_back(nlohmann::json::parse(std::ifstream(report))["check"]);
+    // CGAL seeds unseeded generators from the clock in seconds: the second run starts in
+    // another second, so a sampled quantity (the boundary distance) would differ.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   }
   const auto cmp = test::run_command("cmp " + a.string() + " " + b.string());
   EXPECT_EQ(cmp.exit_code, 0) << cmp.out;
+  EXPECT_EQ(checks[0], checks[1]);
 }
 
 TEST(Limits, MaxHexesRefusesRunawaySizesUpFront) {
