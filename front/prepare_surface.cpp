@@ -23,6 +23,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 
 namespace plaster::front {
@@ -112,6 +113,45 @@ std::vector<std::pair<std::size_t, std::size_t>> face_orders(const CgalMesh& m) 
   }
   return orders;
 }
+
+// How thick the part's walls are, seen from its surface: from each face's centre (a stride
+// sample of at most ~20k faces) along the inward normal to the next face the ray hits, with an
+// AABB tree. Returns the area-weighted 5th percentile and the area fraction thinner than `size`.
+struct WallThickness {
+  double p05 = std::numeric_limits<double>::infinity();
+  double fraction_below_size = 0;
+};
+WallThickness wall_thickness(const CgalMesh& m, double size) {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<CgalMesh>;
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(faces(m).first, faces(m).second, m);
+  const std::size_t stride = std::max<std::size_t>(1, m.number_of_faces() / 20000);
+  std::vector<std::pair<double, double>> samples;  // (thickness, area)
+  double total = 0;
+  std::size_t k = 0;
+  for (CFace f : m.faces()) {
+    if (k++ % stride) continue;
+    const auto h = m.halfedge(f);
+    const Point &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
+    const Kernel::Vector_3 normal = CGAL::cross_product(b - a, c - a);
+    const double area = 0.5 * std::sqrt(normal.squared_length());
+    if (!(area > 0)) continue;
+    total += area;
+    const Point centre = CGAL::centroid(a, b, c);
+    const auto hit = tree.first_intersection(Kernel::Ray_3(centre, -normal), [f](CFace g) { return g == f; });
+    const Point* p = hit ? boost::get<Point>(&hit->first) : nullptr;
+    if (p) samples.emplace_back(std::sqrt(CGAL::squared_distance(centre, *p)), area);
+  }
+  WallThickness w;
+  if (!(total > 0)) return w;
+  std::sort(samples.begin(), samples.end());
+  double below = 0;
+  for (const auto& [thickness, area] : samples) {
+    if (w.p05 == std::numeric_limits<double>::infinity() && below + area >= 0.05 * total) w.p05 = thickness;
+    if (thickness < size) w.fraction_below_size += area / total;
+    below += area;
+  }
+  return w;
+}
 }  // namespace
 
 PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& options,
@@ -135,6 +175,12 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
                                        name, out.flipped_components, out.components));
 
   out.size = options.size > 0 ? options.size : default_size(input);
+  // Walls thinner than h get hexes that span them, flat or folded; say so before the work.
+  if (const WallThickness w = wall_thickness(m, out.size); w.fraction_below_size > 0.01)
+    out.warnings.push_back(fmt::format(
+        "{}: {:.0f}% of the surface is on walls or gaps thinner than the size {:.4g} (5% of it thinner "
+        "than {:.3g}): the hexes across them will be poor; a --size of {:.3g} or less resolves most of them",
+        name, 100 * w.fraction_below_size, out.size, w.p05, w.p05));
   auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;
   PMP::detect_sharp_edges(m, options.feature_angle, feature);
   if (options.remesh) {

@@ -205,7 +205,10 @@ TEST(SurfacePreparation, InsideOutSurfaceIsFlipped) {
   o.remesh = false;
   const front::PreparedSurface s = front::prepare_surface(input, o, "inside_out");
   EXPECT_EQ(s.flipped_components, 1u);
-  ASSERT_EQ(s.warnings.size(), 1u);
+  // (A second warning says the tet is thinner than the default size.)
+  EXPECT_EQ(std::count_if(s.warnings.begin(), s.warnings.end(),
+                          [](const std::string& w) { return w.find("inside-out") != std::string::npos; }),
+            1);
   // Signed volume from the divergence theorem is now positive.
   double volume = 0;
   for (auto f : s.mesh.faces()) {
@@ -308,4 +311,21 @@ TEST(SurfaceCommand, WritesPreparedTrianglesOrQuadsAndRefusesBadInput) {
     EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
+}
+
+TEST(SurfacePreparation, WarnsAboutWallsThinnerThanTheSize) {
+  // The plate is 1.5 thick: at h = 2 its faces (87% of the area) see the opposite face 1.5 away.
+  const SurfaceMesh plate = io::read_surface(test::source("models/plate.stl"));
+  front::SurfaceOptions o;
+  o.remesh = false;
+  const auto thin_warning = [&](double size) {
+    o.size = size;
+    for (const std::string& w : front::prepare_surface(plate, o, "plate").warnings)
+      if (w.find("thinner than the size") != std::string::npos) return w;
+    return std::string();
+  };
+  const std::string w = thin_warning(2.0);
+  EXPECT_NE(w.find("87% of the surface"), std::string::npos) << w;
+  EXPECT_NE(w.find("--size of 1.5 or less"), std::string::npos) << w;
+  EXPECT_EQ(thin_warning(1.0), "");
 }
