@@ -175,8 +175,9 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
                                        name, out.flipped_components, out.components));
 
   out.size = options.size > 0 ? options.size : default_size(input);
-  // Walls thinner than h get hexes that span them, flat or folded; say so before the work.
-  if (const WallThickness w = wall_thickness(m, out.size); w.fraction_below_size > 0.01)
+  // Walls thinner than h get hexes that span them, flat or folded; say so before the work when
+  // it is more than a fringe (the thinnest 5% of the surface below 0.8 h), with a size for them.
+  if (const WallThickness w = wall_thickness(m, out.size); w.p05 < 0.8 * out.size)
     out.warnings.push_back(fmt::format(
         "{}: {:.0f}% of the surface is on walls or gaps thinner than the size {:.4g} (5% of it thinner "
         "than {:.3g}): the hexes across them will be poor; a --size of {:.3g} or less resolves most of them",
