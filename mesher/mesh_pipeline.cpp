@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -168,30 +169,40 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
                         const Progress& progress) {
   if (options.surface.size > 0) return mesh_at_size(input, options, options.surface.size, name, progress);
   // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
-  // fails its check, which in practice happens where h is coarse for a detail), 0.7 of it, up to
-  // three times within --max-hexes — a user who did not choose h expects a mesh, not advice.
+  // fails its check, which in practice happens where h is coarse for a detail, or misses the
+  // input's volume by more than 1%), 0.7 of it, up to three times within --max-hexes — a user
+  // who did not choose h expects a mesh, not advice. A mesh that passed its check but keeps
+  // missing the volume is returned from the last try, with the warning.
   const double first = front::default_size(input);
-  double size = first;
+  const auto volume_error = [](const MeshResult& r) { return (r.check.volume - r.input_volume) / r.input_volume; };
   std::string first_reason;
-  for (int attempt = 0;; ++attempt) {
+  std::optional<MeshResult> valid;  // the latest mesh that passed its check
+  for (int attempt = 0; attempt <= 3; ++attempt) {
+    const double size = first * std::pow(0.7, attempt);
+    if (attempt > 0 && estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
     std::string reason;
     try {
-      MeshResult r = mesh_at_size(input, options, size, name, progress);
-      if (attempt > 0)
-        r.warnings.insert(r.warnings.begin(),
-                          fmt::format("{}: meshed at size {:.4g}: the default size {:.4g} was too coarse ({})", name,
-                                      size, first, first_reason));
-      return r;
+      valid = mesh_at_size(input, options, size, name, progress);
+      if (!(std::abs(volume_error(*valid)) > 0.01)) break;
+      reason = fmt::format("{}: the mesh's volume is {:+.2g}% off the input's", name, 100 * volume_error(*valid));
     } catch (const MeshingFailure& e) {
+      if (!valid && attempt == 3)
+        throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
+                                         first, size));
       reason = e.what();
     }
     // The reason without the file name that starts every message.
     if (first_reason.empty()) first_reason = reason.substr(std::min(reason.size(), name.size() + 2));
-    const double next = 0.7 * size;
-    if (attempt == 3 || estimated_hexes(input, next) > static_cast<double>(options.max_hexes))
-      throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", reason, first, size));
-    size = next;
   }
+  if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
+  if (valid->size != first)
+    valid->warnings.insert(valid->warnings.begin(),
+                           fmt::format("{}: meshed at size {:.4g}: the default size {:.4g} was too coarse ({})", name,
+                                       valid->size, first, first_reason));
+  if (std::abs(volume_error(*valid)) > 0.01)
+    valid->warnings.push_back(fmt::format("{}: the mesh's volume is {:+.2g}% off the input's; a smaller --size "
+                                          "follows its curves closer", name, 100 * volume_error(*valid)));
+  return std::move(*valid);
 }
 
 }  // namespace plaster::mesher

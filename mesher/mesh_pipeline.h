@@ -52,8 +52,9 @@ struct MeshResult {
 /// SizeTooCoarse when h is too coarse for a detail (the remeshed surface self-intersects, or the
 /// mesh boundary is farther than max(0.5% of the diagonal, 0.3 h) from the input), and
 /// std::runtime_error otherwise; a mesh that fails the self-check is never returned. Without a
-/// size (options.surface.size = 0) a too coarse default is retried at 0.7× up to three times,
-/// with a warning saying which size was used.
+/// size (options.surface.size = 0) a too coarse default (a failure above, or a volume more than
+/// 1% off the input's) is retried at 0.7× up to three times, with a warning saying which size
+/// was used.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.
 using Progress = std::function<void(const std::string& stage, double fraction)>;
