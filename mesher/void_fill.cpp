@@ -114,9 +114,13 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   // at the front stay front-sized; the interior coarsens, which raises the share of good layer
   // hexes). Quality: radius-edge 1.3 and dihedral ≥ 15°, then TetGen's optimisation (O7/7):
   // slivers make the worst split hexes; q1.3/15 lifted the minimum scaled Jacobian of a
-  // bracket's core from 0.15 to 0.24. (q1.1/20 did not terminate on it.)
+  // bracket's core from 0.15 to 0.24. (q1.1/20 did not terminate on it.) The optimisation works
+  // on tets with a dihedral angle above 130° (o/130; TetGen's default, 165°, leaves nearly flat
+  // tets whose two front faces meet at a flat front edge, and the split hex there a corner with
+  // all three edges on the front): minimum scaled Jacobian 0.11 → 0.26 on a CAD part, mean
+  // +0.01–0.02 on every model in models/.
   const double max_volume = std::pow(2.0 * mean_edge, 3) / (6.0 * std::sqrt(2.0));
-  out.switches = fmt::format("pYQq1.3/15O7/7a{:.6g}", max_volume);
+  out.switches = fmt::format("pYQq1.3/15O7/7o/130a{:.6g}", max_volume);
   std::vector<char> switches(out.switches.begin(), out.switches.end());
   switches.push_back('\0');
   try {

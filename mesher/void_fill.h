@@ -18,7 +18,7 @@ struct VoidFill {
 
 /// Tetrahedralises the region enclosed by `inner` (a closed, outward-oriented, non-self-
 /// intersecting patch front over mesh.points) with TetGen's library API: `-pY` so every front
-/// triangle stays a tet face, quality bounds q1.3/15 with optimisation O7/7, a volume bound
+/// triangle stays a tet face, quality bounds q1.3/15 with optimisation O7/7 of dihedrals above 130° (o/130), a volume bound
 /// from the front's mean edge length, quiet. Cavity shells (front components of negative volume) get a hole point. Each
 /// tet (a,b,c,d) becomes 4 hexes (corner, 3 edge mids, 3 face centres, tet centre); on front
 /// triangles the front's own mid and centre nodes are used, so the result conforms to the layers;
