@@ -267,19 +267,14 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
   const int limit = automatic ? options.automatic_limit : options.max_layers;
 
   // A layer candidate: the mesh with the layer added, its inner front, and what is wrong with it.
-  // Each layer is built and judged once: the automatic mode's look-ahead (does one more layer
-  // leave room for the core?) is the next iteration's candidate.
   struct Candidate {
     HexMesh mesh;  ///< everything so far plus the layer
     Front front;
-    std::string poor;       ///< why the layer's hexes are not acceptable, or empty
-    std::string collision;  ///< why its front would collide, or empty
+    std::string problem;         ///< why the layer is not acceptable, or empty
     std::size_t collisions = 0;  ///< its hexes overlapping others they share no node with
-    bool ok() const { return poor.empty() && collision.empty(); }
-    const std::string& reason() const { return poor.empty() ? collision : poor; }
   };
   const auto build_layer = [&](const HexMesh& before, const Front& from) {
-    Candidate c{before, {}, {}, {}, 0};
+    Candidate c{before, {}, {}, 0};
     // The layer on its own (all points, its hexes): its new nodes are in no other hex, so
     // smoothing and judging it need not look at the older layers.
     HexMesh layer{std::move(c.mesh.points), {}};
@@ -305,53 +300,42 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     c.mesh.points = std::move(layer.points);
     c.mesh.hexes.insert(c.mesh.hexes.end(), layer.hexes.begin(), layer.hexes.end());
     if (q.inverted)
-      c.poor = std::to_string(q.inverted) + " hexes of the layer would be inverted";
+      c.problem = std::to_string(q.inverted) + " hexes of the layer would be inverted";
     else if (q.min_scaled_jacobian < options.min_scaled_jacobian)
-      c.poor = "a hex of the layer would have scaled Jacobian below " + std::to_string(options.min_scaled_jacobian);
+      c.problem = "a hex of the layer would have scaled Jacobian below " + std::to_string(options.min_scaled_jacobian);
     else if (automatic && q.mean_scaled_jacobian < options.min_mean_scaled_jacobian)
-      c.poor = fmt::format("the layer's mean scaled Jacobian would be {:.3f}, below {}: no better than "
-                           "the core it would squeeze", q.mean_scaled_jacobian, options.min_mean_scaled_jacobian);
+      c.problem = fmt::format("the layer's mean scaled Jacobian would be {:.3f}, below {}: no better than "
+                              "the core it would squeeze", q.mean_scaled_jacobian, options.min_mean_scaled_jacobian);
     const SurfaceMesh inner = front_surface(c.front, c.mesh.points), outer = front_surface(from, c.mesh.points);
-    if (count_self_intersections(inner) > 0)
-      c.collision = "the fronts would collide (the new front self-intersects)";
-    else if (surfaces_intersect(inner, outer))
-      c.collision = "the new front would cross the previous one";
+    if (c.problem.empty() && count_self_intersections(inner) > 0)
+      c.problem = "the fronts would collide (the new front self-intersects)";
+    else if (c.problem.empty() && surfaces_intersect(inner, outer))
+      c.problem = "the new front would cross the previous one";
     // Element level: new hexes overlapping hexes they share no node with (another part of the
-    // front, an older layer), from the BVH; the checks above see only the fronts' faces. Such a
-    // layer is refused itself, but does not count as "no room" for the layer before it.
+    // front, an older layer), from the BVH; the checks above see only the fronts' faces. Counted
+    // for every candidate, so the report says how many pairs collided where the front stopped.
     const std::vector<HexCollision> overlaps = find_collisions(c.mesh, before.hexes.size());
     c.collisions = overlaps.size();
-    if (c.poor.empty() && !overlaps.empty()) {
+    if (c.problem.empty() && !overlaps.empty()) {
       const Vec3 at = hex_centre(hex_points(c.mesh, overlaps[0].a));
-      c.poor = fmt::format("{} pairs of hexes would overlap (first near ({:.4g}, {:.4g}, {:.4g}))",
-                           overlaps.size(), at.x(), at.y(), at.z());
+      c.problem = fmt::format("{} pairs of hexes would overlap (first near ({:.4g}, {:.4g}, {:.4g}))",
+                              overlaps.size(), at.x(), at.y(), at.z());
     }
     return c;
   };
 
-  std::string reason = "no layers requested";
-  std::optional<Candidate> next;
-  if (limit > 0) next = build_layer(out.mesh, out.inner);
-  for (int layer = 1; next && layer <= limit; ++layer) {
-    if (!next->ok()) {
-      reason = next->reason();
-      out.collisions = next->collisions;
+  std::string reason = limit > 0 ? "layer limit reached" : "no layers requested";
+  for (int layer = 1; layer <= limit; ++layer) {
+    Candidate next = build_layer(out.mesh, out.inner);
+    if (!next.problem.empty()) {
+      reason = next.problem;
+      out.collisions = next.collisions;
       break;
     }
-    std::optional<Candidate> after;
-    if (automatic || layer < limit) after = build_layer(next->mesh, next->front);
-    // Automatic mode keeps room for the core: a further layer must not make the fronts collide.
-    if (automatic && !after->collision.empty()) {
-      reason = "no room for the core after one more layer: " + after->collision;
-      out.collisions = after->collisions;
-      break;
-    }
-    out.hexes_per_layer.push_back(next->mesh.hexes.size() - out.mesh.hexes.size());
-    out.hex_layer.resize(next->mesh.hexes.size(), layer);
-    out.mesh = std::move(next->mesh);
-    out.inner = std::move(next->front);
-    next = std::move(after);
-    if (layer == limit) reason = "layer limit reached";
+    out.hexes_per_layer.push_back(next.mesh.hexes.size() - out.mesh.hexes.size());
+    out.hex_layer.resize(next.mesh.hexes.size(), layer);
+    out.mesh = std::move(next.mesh);
+    out.inner = std::move(next.front);
   }
   out.stop_reason = reason;
   return out;

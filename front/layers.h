@@ -68,10 +68,10 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
 /// the void fill).
 SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
 
-/// Advances layers while each new layer is valid and leaves room: all its hexes positive with
-/// min scaled Jacobian ≥ options.min_scaled_jacobian, its front free of self-intersections and
-/// not touching the previous front, and (automatic mode) one more layer would not make the
-/// fronts collide, so the core keeps at least a layer's thickness.
+/// Advances layers while each new layer is valid: all its hexes positive with min scaled
+/// Jacobian ≥ options.min_scaled_jacobian (and, automatic mode, mean ≥ min_mean_scaled_jacobian),
+/// none overlapping an older hex it shares no node with, its front free of self-intersections
+/// and not touching the previous front.
 /// `input` as for make_front.
 Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
                       const SurfaceMesh* input = nullptr);

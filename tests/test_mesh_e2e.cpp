@@ -235,7 +235,13 @@ TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
                                    " -o " + out.string() + " --report " + report.string() + " -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
-  EXPECT_NE(j["front"]["stop_reason"].get<std::string>().find("collide"), std::string::npos) << j["front"];
+  // The layer that would cross the other side is refused — for its inverted hexes, its front
+  // or its overlapping hexes, whichever is checked first — and its overlaps are counted.
+  const std::string stop = j["front"]["stop_reason"].get<std::string>();
+  EXPECT_TRUE(stop.find("collide") != std::string::npos || stop.find("overlap") != std::string::npos ||
+              stop.find("inverted") != std::string::npos)
+      << j["front"];
+  EXPECT_LE(j["front"]["layers"].get<int>(), 2) << j["front"];
   EXPECT_GT(j["front"]["collisions"].get<int>(), 100) << j["front"];
   const Independent ind = check_file(out);
   EXPECT_EQ(ind.non_positive, 0u);
