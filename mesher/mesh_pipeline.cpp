@@ -165,6 +165,10 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
 }
 }  // namespace
 
+double volume_error(const MeshResult& r) {
+  return r.input_volume != 0 ? (r.check.volume - r.input_volume) / r.input_volume : 0.0;
+}
+
 MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
                         const Progress& progress) {
   if (options.surface.size > 0) return mesh_at_size(input, options, options.surface.size, name, progress);
@@ -174,7 +178,6 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // who did not choose h expects a mesh, not advice. A mesh that passed its check but keeps
   // missing the volume is returned from the last try, with the warning.
   const double first = front::default_size(input);
-  const auto volume_error = [](const MeshResult& r) { return (r.check.volume - r.input_volume) / r.input_volume; };
   std::string first_reason;
   std::optional<MeshResult> valid;  // the latest mesh that passed its check
   for (int attempt = 0; attempt <= 3; ++attempt) {

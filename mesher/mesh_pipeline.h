@@ -48,10 +48,14 @@ struct MeshResult {
   std::vector<std::string> warnings;
 };
 
+/// (mesh volume − input volume) / input volume, 0 for an input without volume.
+double volume_error(const MeshResult& r);
+
 /// Meshes a closed surface. Every stage's failure throws: InputError for defects of the input,
-/// SizeTooCoarse when h is too coarse for a detail (the remeshed surface self-intersects, or the
-/// mesh boundary is farther than max(0.5% of the diagonal, 0.3 h) from the input), and
-/// std::runtime_error otherwise; a mesh that fails the self-check is never returned. Without a
+/// a MeshingFailure when no valid mesh came out at this h — SizeTooCoarse for a detail below it
+/// (the remeshed surface self-intersects, or the mesh boundary is farther than max(0.5% of the
+/// diagonal, 0.3 h) from the input), SelfCheckFailed, or TetGen's refusal — and
+/// std::runtime_error for internal errors; a mesh that fails the self-check is never returned. Without a
 /// size (options.surface.size = 0) a too coarse default (a failure above, or a volume more than
 /// 1% off the input's) is retried at 0.7× up to three times, with a warning saying which size
 /// was used.

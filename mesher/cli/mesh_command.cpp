@@ -62,7 +62,7 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
                 {"boundary_faces", r.check.boundary_faces},
                 {"boundary_distance", r.boundary_distance},
                 {"boundary_distance_over_diagonal", r.boundary_distance / r.bounding_diagonal},
-                {"volume_error", r.input_volume != 0 ? (r.check.volume - r.input_volume) / r.input_volume : 0.0}};
+                {"volume_error", mesher::volume_error(r)}};
   j["seconds"] = seconds;
   j["hexes_per_second"] = total_seconds > 0 ? q.hexes / total_seconds : 0.0;
   rusage usage{};
