@@ -185,7 +185,11 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     if (attempt > 0 && estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
     std::string reason;
     try {
-      valid = mesh_at_size(input, options, size, name, progress);
+      // A retry says so in the progress line, which would otherwise just start over.
+      const Progress retry_progress = [&](const std::string& stage, double fraction) {
+        progress(fmt::format("{:<8} (retry at h {:.4g})", stage, size), fraction);
+      };
+      valid = mesh_at_size(input, options, size, name, attempt > 0 && progress ? retry_progress : progress);
       if (!(std::abs(volume_error(*valid)) > 0.01)) break;
       reason = fmt::format("{}: the mesh's volume is {:+.2g}% off the input's", name, 100 * volume_error(*valid));
     } catch (const MeshingFailure& e) {

@@ -269,6 +269,11 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   EXPECT_EQ(ind.overshared_faces, 0u);
   EXPECT_EQ(ind.open_boundary_edges, 0u);
   EXPECT_NEAR(ind.volume, std::abs(surface_volume(io::read_surface(input))), 0.01 * ind.volume);
+  // On a terminal the progress line says that it is retrying, and at which size.
+  const auto tty = test::run_command("script -qec '" + test::bin("plaster") + " mesh " + input + " -o " +
+                                     test::scratch("cone_and_cube_tty.vtu").string() + "' /dev/null");
+  ASSERT_EQ(tty.exit_code, 0) << tty.out;
+  EXPECT_NE(tty.out.find(fmt::format("(retry at h {:.4g})", size)), std::string::npos) << tty.out;
 }
 
 TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
