@@ -139,10 +139,6 @@ std::pair<Vec3, Vec3> offset_direction(const std::vector<Vec3>& sector_normals, 
 void relax_tangentially(const CornerFans& fans, const std::vector<Vec3>& points, const std::vector<Vec3>& normal,
                         std::vector<Vec3>& moved) {
   const std::size_t n = fans.nodes.size();
-  std::vector<Vec3> c(n);  // current displacement
-  const auto displacements = [&] {
-    for (std::size_t i = 0; i < n; ++i) c[i] = moved[i] - points[fans.nodes[i]];
-  };
   // One solve: free nodes with their free directions (1 or 2 unit vectors) and neighbour lists.
   const auto solve = [&](const std::vector<std::vector<Vec3>>& basis,
                          const std::vector<std::vector<int>> CornerFans::*neighbours) {
@@ -150,7 +146,8 @@ void relax_tangentially(const CornerFans& fans, const std::vector<Vec3>& points,
     std::vector<int> first(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i) first[i + 1] = first[i] + static_cast<int>(basis[i].size());
     if (first[n] == 0) return;
-    displacements();
+    std::vector<Vec3> c(n);  // displacements so far
+    for (std::size_t i = 0; i < n; ++i) c[i] = moved[i] - points[fans.nodes[i]];
     std::vector<Eigen::Triplet<double>> entries;
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(first[n]);
     for (std::size_t i = 0; i < n; ++i) {

@@ -36,6 +36,8 @@ using CgalMesh = CGAL::Surface_mesh<Point>;
 using CVertex = CgalMesh::Vertex_index;
 using CEdge = CgalMesh::Edge_index;
 using CFace = CgalMesh::Face_index;
+// An AABB tree over a mesh's triangles (closest points, ray hits).
+using FaceTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<CgalMesh>>>;
 
 // OpenMesh → CGAL, vertex i ↔ vertex i; polygons are triangulated.
 CgalMesh to_cgal(const SurfaceMesh& m) {
@@ -122,8 +124,7 @@ struct WallThickness {
   double fraction_below_size = 0;
 };
 WallThickness wall_thickness(const CgalMesh& m, double size) {
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<CgalMesh>;
-  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(faces(m).first, faces(m).second, m);
+  const FaceTree tree(faces(m).first, faces(m).second, m);
   const std::size_t stride = std::max<std::size_t>(1, m.number_of_faces() / 20000);
   std::vector<std::pair<double, double>> samples;  // (thickness, area)
   double total = 0;
@@ -285,9 +286,8 @@ double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spa
 }
 
 struct SurfaceProjector::Tree {
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<CgalMesh>;
   CgalMesh mesh;
-  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree;
+  FaceTree tree;
   explicit Tree(const SurfaceMesh& triangles) : mesh(to_cgal(triangles)) {
     tree.insert(faces(mesh).first, faces(mesh).second, mesh);
     tree.build();

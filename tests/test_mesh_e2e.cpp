@@ -68,6 +68,13 @@ Independent check_file(const std::string& path) {
   return r;
 }
 
+// Valid as re-read: every hex positive, no face in more than two hexes, the boundary closed.
+void expect_valid(const Independent& ind) {
+  EXPECT_EQ(ind.non_positive, 0u);
+  EXPECT_EQ(ind.overshared_faces, 0u);
+  EXPECT_EQ(ind.open_boundary_edges, 0u);
+}
+
 double surface_volume(const SurfaceMesh& s) {
   double v = 0;
   for (auto f : s.faces()) {
@@ -98,9 +105,7 @@ TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Independent ind = check_file(out);
   EXPECT_GT(ind.hexes, 100u);
-  EXPECT_EQ(ind.non_positive, 0u);
-  EXPECT_EQ(ind.overshared_faces, 0u);
-  EXPECT_EQ(ind.open_boundary_edges, 0u);
+  expect_valid(ind);
   // The hexes fill what their boundary encloses (no overlaps, no gaps) ...
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   EXPECT_NEAR(j["volume"].get<double>(), ind.volume, 1e-9 * std::abs(ind.volume));
@@ -221,9 +226,7 @@ TEST(MeshCommand, TightCurvesWithoutLayersStayValid) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("surface nodes left on the remeshed triangles"), std::string::npos) << r.err;
   const Independent ind = check_file(out);
-  EXPECT_EQ(ind.non_positive, 0u);
-  EXPECT_EQ(ind.overshared_faces, 0u);
-  EXPECT_EQ(ind.open_boundary_edges, 0u);
+  expect_valid(ind);
 }
 
 TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
@@ -265,9 +268,7 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   EXPECT_NE(r.err.find(fmt::format("meshed at size {:.4g}", size)), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("too coarse"), std::string::npos) << r.err;
   const Independent ind = check_file(out);
-  EXPECT_EQ(ind.non_positive, 0u);
-  EXPECT_EQ(ind.overshared_faces, 0u);
-  EXPECT_EQ(ind.open_boundary_edges, 0u);
+  expect_valid(ind);
   EXPECT_NEAR(ind.volume, std::abs(surface_volume(io::read_surface(input))), 0.01 * ind.volume);
   // On a terminal the progress line says that it is retrying, and at which size.
   const auto tty = test::run_command("script -qec '" + test::bin("plaster") + " mesh " + input + " -o " +
