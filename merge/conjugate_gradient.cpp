@@ -115,7 +115,8 @@ struct LineSearch {
 };
 }  // namespace
 
-CgResult minimise_fletcher_reeves(const Objective& f, Eigen::VectorXd& x, const CgOptions& o) {
+CgResult minimise_fletcher_reeves(const Objective& f, Eigen::VectorXd& x, const CgOptions& o,
+                                  const Curvature& curvature) {
   CgResult r;
   const Eigen::Index n = x.size();
   Eigen::VectorXd g(n), d(n), x_trial(n), g_trial(n);
@@ -139,8 +140,12 @@ CgResult minimise_fletcher_reeves(const Objective& f, Eigen::VectorXd& x, const 
       d = -g;
       slope = -gg;
     }
-    // Initial trial: the previously accepted step length. (N&W's α_j g_jᵀd_j / g_{j+1}ᵀd_{j+1}
-    // overshot 5–20× on merges and cost 20% more evaluations.)
+    // Initial trial: Newton's step along d, else the previously accepted step length. (N&W's
+    // α_j g_jᵀd_j / g_{j+1}ᵀd_{j+1} overshot 5–20× on merges and cost 20% more evaluations.)
+    if (curvature) {
+      const double c = curvature(d);
+      if (c > 0 && std::isfinite(c)) alpha = -slope / c;
+    }
     LineSearch ls{f, o, x, d, x_trial, g_trial, fx, slope};
     double accepted = 0, f_new = 0;
     const bool ok = ls.search(alpha, accepted, f_new);

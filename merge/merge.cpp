@@ -97,6 +97,7 @@ struct NodeSystem {
     HexPoints x;
     std::array<std::array<int, 2>, 8> moving;  // (corner, index in free_nodes)
     int n_moving;
+    GaussState state;  // of the latest gradient evaluation, for curvature()
   };
   std::vector<ActiveCell> active;
 
@@ -113,7 +114,7 @@ struct NodeSystem {
         x.col(i) = points[cells[k][i]];
         if (const int s = slot[cells[k][i]]; s >= 0) moving[n] = {i, s}, corners[n++] = i;
       }
-      if (n > 0) active.push_back({CellEnergy(references[k], x, corners, n, c1), x, moving, n});
+      if (n > 0) active.push_back({CellEnergy(references[k], x, corners, n, c1), x, moving, n, GaussState{}});
     }
   }
 
@@ -130,18 +131,41 @@ struct NodeSystem {
     }
     return total;
   }
-  double energy_and_gradient(Eigen::VectorXd& grad) const {
+  double energy_and_gradient(Eigen::VectorXd& grad) {
     grad.setZero();
     double total = 0;
     HexPoints g;
-    for (const ActiveCell& c : active) {
-      const double u = c.energy.energy_and_gradient(c.x, g);
+    for (ActiveCell& c : active) {
+      const double u = c.energy.energy_and_gradient(c.x, g, &c.state);
       if (u == kMaxEnergy) return kMaxEnergy;
       total += u;
       for (int m = 0; m < c.n_moving; ++m)  // eq. 41: a node's gradient sums over its cells
         grad.segment<3>(3 * c.moving[m][1]) += g.col(c.moving[m][0]);
     }
     return total;
+  }
+  // dᵀ∇²U d at the point of the latest energy_and_gradient: the cells' curvatures summed.
+  double curvature(const Eigen::VectorXd& d) const {
+    double total = 0;
+    HexPoints v;
+    for (const ActiveCell& c : active) {
+      for (int m = 0; m < c.n_moving; ++m) v.col(c.moving[m][0]) = d.segment<3>(3 * c.moving[m][1]);
+      total += c.energy.curvature(c.state, v);
+    }
+    return total;
+  }
+  // Second central difference of energy() along d, displacing the nodes by h.
+  double fd_curvature(Eigen::VectorXd v, const Eigen::VectorXd& d, double h) {
+    const double t = h / d.norm();
+    set(v);
+    const double e = energy();
+    set(v + t * d);
+    const double up = energy();
+    set(v - t * d);
+    const double down = energy();
+    set(v);
+    if (e == kMaxEnergy || up == kMaxEnergy || down == kMaxEnergy) return 0.0;
+    return (up - 2 * e + down) / (t * t);
   }
   // Central differences of energy(), for the benchmark's comparison and the tests.
   double energy_and_fd_gradient(Eigen::VectorXd v, Eigen::VectorXd& grad, double h) {
@@ -172,16 +196,26 @@ CgResult optimise_nodes(std::vector<Vec3>& points, const std::vector<Hex>& cells
   double size = 0;
   for (const ReferenceCell& r : references) size = std::max(size, cell_size(r.X));
   const double fd_step = 1e-6 * size;
+  // With finite differences, every derivative the CG uses is a difference: the gradient and the
+  // curvature along d at the latest point (kept for that), with 100× the step for the second one.
+  Eigen::VectorXd latest;
   const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& grad) {
-    if (options.finite_difference_gradient) return system.energy_and_fd_gradient(v, grad, fd_step);
+    if (options.finite_difference_gradient) {
+      latest = v;
+      return system.energy_and_fd_gradient(v, grad, fd_step);
+    }
     system.set(v);
     return system.energy_and_gradient(grad);
+  };
+  const Curvature curvature = [&](const Eigen::VectorXd& d) {
+    if (options.finite_difference_gradient) return system.fd_curvature(latest, d, 100 * fd_step);
+    return system.curvature(d);
   };
   CgOptions cg = options.cg;
   cg.initial_step *= 0.01 * size;  // first trial moves the nodes by ~1% of the cell size
   Eigen::VectorXd v(3 * free_nodes.size());
   for (std::size_t i = 0; i < free_nodes.size(); ++i) v.segment<3>(3 * i) = points[free_nodes[i]];
-  CgResult result = minimise_fletcher_reeves(objective, v, cg);
+  CgResult result = minimise_fletcher_reeves(objective, v, cg, curvature);
   // The last accepted (feasible) point.
   for (std::size_t i = 0; i < free_nodes.size(); ++i) points[free_nodes[i]] = v.segment<3>(3 * i);
   return result;

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
 
 namespace plaster::merge {
 
@@ -24,10 +27,16 @@ double sum(GaussLanes v) {
   return q[0] + q[1];
 }
 
-bool all_positive(GaussLanes v) {
+// One mask compare where AVX-512 has it (the lane-by-lane loop compiled to 8 scalar compares, a
+// tenth of an energy evaluation); false for NaN lanes either way.
+[[gnu::always_inline]] inline bool all_positive(GaussLanes v) {
+#ifdef __AVX512F__
+  return _mm512_cmp_pd_mask(v, __m512d{}, _CMP_GT_OQ) == 0xFF;
+#else
   bool positive = true;
   for (int g = 0; g < 8; ++g) positive &= v[g] > 0;
   return positive;
+#endif
 }
 
 // The lane sums of 8 vectors at once (a transpose-and-add tree): lane k of the result is
@@ -47,7 +56,7 @@ GaussLanes lane_sums(const GaussLanes (&v)[8]) {
 
 // Cofactors cof_ab = ∂(det M)/∂M_ab of a row-major 3×3 matrix per lane, so det M = Σ_b M_0b cof_0b
 // and M⁻¹ = cofᵀ / det M.
-std::array<GaussLanes, 9> cofactors(const std::array<GaussLanes, 9>& M) {
+[[gnu::always_inline]] inline std::array<GaussLanes, 9> cofactors(const std::array<GaussLanes, 9>& M) {
   return {M[4] * M[8] - M[5] * M[7], M[5] * M[6] - M[3] * M[8], M[3] * M[7] - M[4] * M[6],
           M[2] * M[7] - M[1] * M[8], M[0] * M[8] - M[2] * M[6], M[1] * M[6] - M[0] * M[7],
           M[1] * M[5] - M[2] * M[4], M[2] * M[3] - M[0] * M[5], M[0] * M[4] - M[1] * M[3]};
@@ -146,7 +155,7 @@ CellEnergy::CellEnergy(const ReferenceCell& ref, const HexPoints& x, const int* 
 }
 
 template <bool kWithGradient>
-double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient) const {
+double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient, GaussState* state) const {
   if (!corners_positive(x)) return kMaxEnergy;
   std::array<GaussLanes, 9> F = fixed_part_;
   for (int m = 0; m < n_moving_; ++m) {
@@ -167,7 +176,12 @@ double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient) const {
     gradient->setZero();
     // w P_ab = w c1 J^(−2/3) (2 F_ab − ⅔ tr / J cof_ab), then ∂U/∂x_ka = Σ_g Σ_b w P_ab G_kb.
     const GaussLanes s = 2.0 * c1_ * ref_->weights * j23;
-    const GaussLanes t = s * (trace / (3.0 * J));
+    const GaussLanes inverse_J = 1.0 / J;
+    const GaussLanes t = s * trace * inverse_J * (1.0 / 3.0);
+    if (state) {  // member by member: a temporary GaussState cost a 1.3 kB memmove per call
+      for (int k = 0; k < 9; ++k) state->F[k] = F[k], state->cofactors[k] = cof[k];
+      state->inverse_J = inverse_J, state->weighted_j23 = 0.5 * s, state->trace = trace;
+    }
     // The per-Gauss-point terms of every (node, axis) entry, summed over the lanes 8 at a time.
     const int n = 3 * n_moving_, padded = (n + 7) / 8 * 8;
     GaussLanes terms[24];
@@ -190,10 +204,38 @@ double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient) const {
   return U;
 }
 
-double CellEnergy::energy(const HexPoints& x) const { return evaluate<false>(x, nullptr); }
+double CellEnergy::energy(const HexPoints& x) const { return evaluate<false>(x, nullptr, nullptr); }
 
-double CellEnergy::energy_and_gradient(const HexPoints& x, HexPoints& gradient) const {
-  return evaluate<true>(x, &gradient);
+double CellEnergy::energy_and_gradient(const HexPoints& x, HexPoints& gradient, GaussState* state) const {
+  return evaluate<true>(x, &gradient, state);
+}
+
+double CellEnergy::curvature(const GaussState& state, const HexPoints& v) const {
+  std::array<GaussLanes, 9> dF{};
+  for (int m = 0; m < n_moving_; ++m) {
+    const int i = moving_[m];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) dF[3 * a + b] += v(a, i) * ref_->gradients[i][b];
+  }
+  GaussLanes cof_dF{}, F_dF{}, dF_dF{};
+  for (int k = 0; k < 9; ++k) {
+    cof_dF += state.cofactors[k] * dF[k];
+    F_dF += state.F[k] * dF[k];
+    dF_dF += dF[k] * dF[k];
+  }
+  // J M = cofᵀ ΔF, since F⁻¹ = cofᵀ / J.
+  std::array<GaussLanes, 9> JM{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) JM[3 * i + j] += state.cofactors[3 * k + i] * dF[3 * k + j];
+  GaussLanes JJ_trace_M2{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) JJ_trace_M2 += JM[3 * i + j] * JM[3 * j + i];
+  const GaussLanes a = cof_dF * state.inverse_J;
+  const GaussLanes c = JJ_trace_M2 * state.inverse_J * state.inverse_J;
+  const GaussLanes I1 = state.trace;
+  return sum(state.weighted_j23 *
+             ((4.0 / 9.0) * a * a * I1 - (8.0 / 3.0) * a * F_dF + (2.0 / 3.0) * c * I1 + 2.0 * dF_dF));
 }
 
 namespace {

@@ -29,6 +29,15 @@ struct ReferenceCell {
 /// or a corner), because the energy is defined only relative to a valid shape.
 std::optional<ReferenceCell> make_reference_cell(const HexPoints& X);
 
+/// What a gradient evaluation leaves at each Gauss point, so that the curvature of U along a
+/// direction at the same x costs about a third of another evaluation.
+struct GaussState {
+  std::array<GaussLanes, 9> F, cofactors;  ///< F and cof F = J F⁻ᵀ, row-major
+  GaussLanes inverse_J;                    ///< 1 / det F
+  GaussLanes weighted_j23;                 ///< c1 det J_ref J^(−2/3)
+  GaussLanes trace;                        ///< I₁ = tr(FᵀF)
+};
+
 /// The strain energy of one cell while only some of its nodes move. With u = x − X,
 /// F = I + Σ_i u_i ⊗ G_i, J = det F, W = c1 (J^(−2/3) tr(FᵀF) − 3) and U = Σ_g W_g det J_ref,g;
 /// the fixed nodes' part of F is computed once, so a CG step costs only the moving nodes.
@@ -44,12 +53,19 @@ class CellEnergy {
 
   /// energy(x) and ∂U/∂x_k for the moving nodes k (columns of `gradient`; the others are zero):
   /// ∂U/∂x_k = Σ_g det J_ref,g P_g G_k,g with P = ∂W/∂F = c1 J^(−2/3) (2F − ⅔ tr(FᵀF) F⁻ᵀ).
-  /// `gradient` is unspecified when the result is kMaxEnergy.
-  double energy_and_gradient(const HexPoints& x, HexPoints& gradient) const;
+  /// `gradient` is unspecified when the result is kMaxEnergy. When `state` is given, the Gauss-point
+  /// state at x is written into it for curvature().
+  double energy_and_gradient(const HexPoints& x, HexPoints& gradient, GaussState* state = nullptr) const;
+
+  /// d²/dα² U(x + α v) at α = 0, where x is the point of the (finite) energy_and_gradient that wrote
+  /// `state` and v holds displacements of the moving nodes (other columns are ignored). Per Gauss
+  /// point, with ΔF = Σ_k v_k ⊗ G_k, M = F⁻¹ΔF, a = tr M, c = tr M², b = F:ΔF, e = ΔF:ΔF:
+  /// W'' = c1 J^(−2/3) [(4/9) a² I₁ − (8/3) a b + (2/3) c I₁ + 2 e].
+  double curvature(const GaussState& state, const HexPoints& v) const;
 
  private:
   template <bool kWithGradient>
-  double evaluate(const HexPoints& x, HexPoints* gradient) const;
+  double evaluate(const HexPoints& x, HexPoints* gradient, GaussState* state) const;
 
   const ReferenceCell* ref_;
   std::array<GaussLanes, 9> fixed_part_;  ///< F0 = I + Σ_{fixed i} u_i ⊗ G_i, row-major

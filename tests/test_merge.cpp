@@ -113,6 +113,36 @@ TEST(StrainEnergy, MovingSubsetGradientMatchesCentralDifferences) {
   }
 }
 
+TEST(StrainEnergy, CurvatureAlongADirectionMatchesDifferencesOfTheGradient) {
+  // d²U/dα² along v = the central difference of ∇U·v; only nodes 0, 3, 5, 6 move.
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int moving[4] = {0, 3, 5, 6};
+  int checked = 0;
+  for (int t = 0; t < 100; ++t) {
+    const HexPoints X = test::random_valid_hex(rng, 0.15);
+    const double size = (X.col(0) - X.col(6)).norm();
+    HexPoints x = X, v = HexPoints::Zero();
+    for (int i = 0; i < 8; ++i) x.col(i) += 0.1 * size * Vec3(u(rng), u(rng), u(rng));
+    for (int i : moving) v.col(i) = Vec3(u(rng), u(rng), u(rng));
+    const auto ref = make_reference_cell(X);
+    ASSERT_TRUE(ref);
+    const CellEnergy energy(*ref, x, moving, 4);
+    const double h = 1e-5 * size;
+    HexPoints g, g_up, g_down;
+    GaussState state;
+    if (energy.energy_and_gradient(x + h * v, g_up) == kMaxEnergy ||
+        energy.energy_and_gradient(x - h * v, g_down) == kMaxEnergy)
+      continue;
+    ASSERT_LT(energy.energy_and_gradient(x, g, &state), kMaxEnergy);
+    const double fd = ((g_up - g_down).cwiseProduct(v)).sum() / (2 * h);
+    const double analytic = energy.curvature(state, v);
+    EXPECT_NEAR(analytic, fd, 1e-6 * std::abs(fd)) << "case " << t;
+    ++checked;
+  }
+  EXPECT_GT(checked, 80);
+}
+
 TEST(StrainEnergy, ZeroForRigidMotionAndUniformScaling) {
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -286,4 +316,39 @@ TEST(OptimiseNodes, NeverAcceptsAnInvalidStep) {
   optimise_nodes(points, grid.hexes, references, {centre_top});
   HexMesh result{points, grid.hexes};
   EXPECT_EQ(summarize_quality(result).inverted, 0u);
+}
+
+TEST(FletcherReeves, NewtonStartMeetsWolfeAtOnceOnAQuadratic) {
+  // f = ½ xᵀAx − bᵀx, A SPD: Newton's step along d is the exact line minimiser, so every line
+  // search accepts its first trial (evaluations = 1 + iterations) and x reaches A⁻¹b. Without the
+  // curvature the search needs more evaluations for the same minimiser.
+  std::mt19937 rng(15);
+  std::normal_distribution<double> n(0, 1);
+  const int size = 12;
+  Eigen::MatrixXd B(size, size);
+  for (int i = 0; i < size; ++i)
+    for (int j = 0; j < size; ++j) B(i, j) = n(rng);
+  const Eigen::MatrixXd A = B * B.transpose() + Eigen::MatrixXd::Identity(size, size);
+  Eigen::VectorXd b(size);
+  for (int i = 0; i < size; ++i) b(i) = n(rng);
+  const Objective f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
+    g = A * x - b;
+    return 0.5 * x.dot(A * x) - b.dot(x);
+  };
+  const Curvature curvature = [&](const Eigen::VectorXd& d) { return d.dot(A * d); };
+  const Eigen::VectorXd solution = A.ldlt().solve(b);
+  CgOptions options;
+  options.plateau = 1e-14;
+
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(size);
+  const CgResult newton = minimise_fletcher_reeves(f, x, options, curvature);
+  EXPECT_TRUE(converged(newton.status)) << to_string(newton.status);
+  EXPECT_EQ(newton.evaluations, newton.iterations + 1);
+  EXPECT_LE((x - solution).norm(), 1e-5 * solution.norm());
+
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(size);
+  const CgResult previous_step = minimise_fletcher_reeves(f, y, options);
+  EXPECT_TRUE(converged(previous_step.status)) << to_string(previous_step.status);
+  EXPECT_GT(previous_step.evaluations, previous_step.iterations + 1);
+  EXPECT_LE((y - solution).norm(), 1e-5 * solution.norm());
 }
