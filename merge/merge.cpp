@@ -93,6 +93,11 @@ namespace {
 // straight into the cells that hold them.
 struct NodeSystem {
   struct ActiveCell {
+    // Built in place: a copied temporary cost a 2 kB memmove and a 1.3 kB memset per cell.
+    ActiveCell(const ReferenceCell& reference, const HexPoints& corners_x,
+               const std::array<std::array<int, 2>, 8>& moving_slots, const int* corners, int n,
+               double c1)
+        : energy(reference, corners_x, corners, n, c1), x(corners_x), moving(moving_slots), n_moving(n) {}
     CellEnergy energy;
     HexPoints x;
     std::array<std::array<int, 2>, 8> moving;  // (corner, index in free_nodes)
@@ -101,10 +106,10 @@ struct NodeSystem {
   };
   std::vector<ActiveCell> active;
 
-  NodeSystem(const std::vector<Vec3>& points, const std::vector<Hex>& cells,
-             const std::vector<ReferenceCell>& references, const std::vector<int>& free_nodes,
-             double c1) {
+  NodeSystem(std::span<const Vec3> points, std::span<const Hex> cells,
+             std::span<const ReferenceCell> references, std::span<const int> free_nodes, double c1) {
     std::vector<int> slot(points.size(), -1);  // point → index in free_nodes, or −1
+    active.reserve(cells.size());
     for (std::size_t i = 0; i < free_nodes.size(); ++i) slot[free_nodes[i]] = static_cast<int>(i);
     for (std::size_t k = 0; k < cells.size(); ++k) {
       std::array<std::array<int, 2>, 8> moving;
@@ -114,7 +119,7 @@ struct NodeSystem {
         x.col(i) = points[cells[k][i]];
         if (const int s = slot[cells[k][i]]; s >= 0) moving[n] = {i, s}, corners[n++] = i;
       }
-      if (n > 0) active.push_back({CellEnergy(references[k], x, corners, n, c1), x, moving, n, GaussState{}});
+      if (n > 0) active.emplace_back(references[k], x, moving, corners, n, c1);
     }
   }
 
@@ -189,9 +194,9 @@ struct NodeSystem {
 };
 }  // namespace
 
-CgResult optimise_nodes(std::vector<Vec3>& points, const std::vector<Hex>& cells,
-                        const std::vector<ReferenceCell>& references,
-                        const std::vector<int>& free_nodes, const MergeOptions& options) {
+CgResult optimise_nodes(std::span<Vec3> points, std::span<const Hex> cells,
+                        std::span<const ReferenceCell> references, std::span<const int> free_nodes,
+                        const MergeOptions& options) {
   NodeSystem system(points, cells, references, free_nodes, options.c1);
   double size = 0;
   for (const ReferenceCell& r : references) size = std::max(size, cell_size(r.X));
@@ -253,12 +258,9 @@ PairMerge merge_hex_pair(const HexPoints& a, const HexPoints& b, const MergeOpti
   m.merged_a = a, m.merged_b = b;
   auto ref_a = make_reference_cell(a), ref_b = make_reference_cell(b);
   if (!ref_a || !ref_b) return m;
-  // Moved into the vector the optimiser takes, once: a ReferenceCell is 1.7 kB and this is the
-  // benchmark's hot path.
-  std::vector<ReferenceCell> references;
-  references.reserve(2);
-  references.push_back(std::move(*ref_a));
-  references.push_back(std::move(*ref_b));
+  // On the stack, like the rest of a pair merge's scratch: heap blocks of this size (a
+  // ReferenceCell is 1.7 kB) made malloc consolidate its free lists on every merge.
+  const std::array<ReferenceCell, 2> references = {*ref_a, *ref_b};
   const ReferenceCell &reference_a = references[0], &reference_b = references[1];
 
   // Step 1: faces. Step 2: the least-energy pairing (see pairing_energies).
@@ -284,7 +286,7 @@ PairMerge merge_hex_pair(const HexPoints& a, const HexPoints& b, const MergeOpti
 
   // Step 3: CG on the 4 merged nodes. Points 0–7 are cell a; cell b's other 4 nodes follow.
   const auto& q = face_pairings()[m.pairing];
-  std::vector<Vec3> points(12);
+  std::array<Vec3, 12> points;
   for (int i = 0; i < 8; ++i) points[i] = a.col(i);
   Hex cell_b{};
   std::array<bool, 8> b_merged{};
@@ -296,9 +298,8 @@ PairMerge merge_hex_pair(const HexPoints& a, const HexPoints& b, const MergeOpti
   int next = 8;
   for (int i = 0; i < 8; ++i)
     if (!b_merged[i]) points[next] = b.col(i), cell_b[i] = next++;
-  const std::vector<Hex> cells = {Hex{0, 1, 2, 3, 4, 5, 6, 7}, cell_b};
-  const std::vector<int> free_nodes(fa.begin(), fa.end());
-  m.cg = optimise_nodes(points, cells, references, free_nodes, options);
+  const std::array<Hex, 2> cells = {Hex{0, 1, 2, 3, 4, 5, 6, 7}, cell_b};
+  m.cg = optimise_nodes(points, cells, references, fa, options);
 
   for (int i = 0; i < 8; ++i) {
     m.merged_a.col(i) = points[i];

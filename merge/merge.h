@@ -7,6 +7,7 @@
 #include "mesher/core/hex_mesh.h"
 
 #include <array>
+#include <span>
 #include <vector>
 
 namespace plaster::merge {
@@ -70,8 +71,8 @@ PairMerge merge_hex_pair(const HexPoints& a, const HexPoints& b, const MergeOpti
 /// `references[c]` (so a node merged from several cells has several references), with the gradient
 /// of a node summed over every cell touching it (paper eq. 41). Cells that touch no free node
 /// only cost time. Never accepts a step that makes a cell invalid. The start must be feasible.
-CgResult optimise_nodes(std::vector<Vec3>& points, const std::vector<Hex>& cells,
-                        const std::vector<ReferenceCell>& references,
-                        const std::vector<int>& free_nodes, const MergeOptions& options = {});
+CgResult optimise_nodes(std::span<Vec3> points, std::span<const Hex> cells,
+                        std::span<const ReferenceCell> references, std::span<const int> free_nodes,
+                        const MergeOptions& options = {});
 
 }  // namespace plaster::merge

@@ -178,8 +178,8 @@ double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient, GaussState*
     const GaussLanes s = 2.0 * c1_ * ref_->weights * j23;
     const GaussLanes inverse_J = 1.0 / J;
     const GaussLanes t = s * trace * inverse_J * (1.0 / 3.0);
-    if (state) {  // member by member: a temporary GaussState cost a 1.3 kB memmove per call
-      for (int k = 0; k < 9; ++k) state->F[k] = F[k], state->cofactors[k] = cof[k];
+    if (state) {
+      state->F = F, state->cofactors = cof;
       state->inverse_J = inverse_J, state->weighted_j23 = 0.5 * s, state->trace = trace;
     }
     // The per-Gauss-point terms of every (node, axis) entry, summed over the lanes 8 at a time.

@@ -297,7 +297,7 @@ TEST(OptimiseNodes, NodeSharedByFourCellsReturnsToItsRestPosition) {
   ASSERT_EQ(grid.points[centre_top], Vec3(1, 1, 1));
   std::vector<Vec3> points = grid.points;
   points[centre_top] += Vec3(0.2, -0.15, 0.1);
-  const CgResult r = optimise_nodes(points, grid.hexes, references, {centre_top});
+  const CgResult r = optimise_nodes(points, grid.hexes, references, std::vector<int>{centre_top});
   EXPECT_TRUE(converged(r.status)) << to_string(r.status);
   EXPECT_LT((points[centre_top] - Vec3(1, 1, 1)).norm(), 1e-4);
   EXPECT_LT(r.history.back(), 1e-8 * r.history.front());
@@ -313,7 +313,7 @@ TEST(OptimiseNodes, NeverAcceptsAnInvalidStep) {
   std::vector<Vec3> points = grid.points;
   const int centre_top = 13;
   points[centre_top] = Vec3(1.9, 1.0, 1.0);  // nearly on the far edge of two cells
-  optimise_nodes(points, grid.hexes, references, {centre_top});
+  optimise_nodes(points, grid.hexes, references, std::vector<int>{centre_top});
   HexMesh result{points, grid.hexes};
   EXPECT_EQ(summarize_quality(result).inverted, 0u);
 }
