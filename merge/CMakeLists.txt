@@ -8,3 +8,8 @@ target_link_libraries(plaster_merge PUBLIC plaster_core)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(plaster_merge PRIVATE -Wno-psabi)
 endif()
+# GCC turns the short copy loops of the Gauss-point state (1.2 kB per evaluation) into memcpy
+# calls, which cost more than the copies: merge_bench's median was 4% slower with them.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(plaster_merge PRIVATE -fno-tree-loop-distribute-patterns)
+endif()

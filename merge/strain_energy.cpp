@@ -179,7 +179,9 @@ double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient, GaussState*
     const GaussLanes inverse_J = 1.0 / J;
     const GaussLanes t = s * trace * inverse_J * (1.0 / 3.0);
     if (state) {
-      state->F = F, state->cofactors = cof;
+      // Lane by lane: as array assignments these were two memcpy calls per evaluation (see the
+      // loop-distribution flag in CMakeLists.txt, which keeps GCC from making them calls again).
+      for (int k = 0; k < 9; ++k) state->F[k] = F[k], state->cofactors[k] = cof[k];
       state->inverse_J = inverse_J, state->weighted_j23 = 0.5 * s, state->trace = trace;
     }
     // The per-Gauss-point terms of every (node, axis) entry, summed over the lanes 8 at a time.
