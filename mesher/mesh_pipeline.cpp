@@ -72,6 +72,19 @@ std::size_t flatten_front_nodes_of_inverted_hexes(HexMesh& mesh, const front::Fr
   return moved.size();
 }
 
+// Removes the points no hex uses and renumbers the hexes' nodes to match.
+void drop_unused_points(HexMesh& mesh) {
+  std::vector<int> renumbered(mesh.points.size(), -1);
+  for (const Hex& h : mesh.hexes)
+    for (int v : h) renumbered[v] = 0;
+  std::size_t kept = 0;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    if (renumbered[v] == 0) mesh.points[kept] = mesh.points[v], renumbered[v] = static_cast<int>(kept++);
+  mesh.points.resize(kept);
+  for (Hex& h : mesh.hexes)
+    for (int& v : h) v = renumbered[v];
+}
+
 // Upper-end estimate of the hex count at size h: the whole volume in tets of edge h
 // (h³/(6√2) each), 4 hexes per tet.
 double estimated_hexes(const SurfaceMesh& input, double size) {
@@ -118,6 +131,9 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
   r.layer_stop_reason = layers.stop_reason;
   r.layer_collisions = layers.collisions;
 
+  if (options.shell_only && r.mesh.hexes.empty())
+    throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
+                                     "fills the whole part", name, r.layer_stop_reason));
   if (!options.shell_only) {
     stage("core");
     const std::size_t first_core = r.mesh.hexes.size();
@@ -140,12 +156,25 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
     // Surface nodes slide on the input, feature-curve nodes stay; the rest move freely.
     std::vector<char> mobility(r.mesh.points.size(), kFree);
     for (std::size_t v = 0; v < layers.surface_nodes; ++v) mobility[v] = layers.on_feature[v] ? kFixed : kSlides;
+    if (r.core.peeled > 0) {
+      // Tets left off the boundary (see fill_void): the nodes they uncovered slide on the input
+      // too; the surface nodes they took along stay out of the optimiser and are dropped below.
+      for (const FaceUse& f : boundary_faces(r.mesh))
+        for (int v : f.key)
+          if (static_cast<std::size_t>(v) >= layers.surface_nodes) mobility[v] = kSlides;
+      std::vector<char> used(r.mesh.points.size(), 0);
+      for (const Hex& h : r.mesh.hexes)
+        for (int v : h) used[v] = 1;
+      for (std::size_t v = 0; v < layers.surface_nodes; ++v)
+        if (!used[v]) mobility[v] = kFixed;
+    }
     const front::SurfaceProjector input_surface(input);
     r.optimisation = optimise(
         r.mesh, mobility, options.optimise, [&](const Vec3& p) { return input_surface.closest_point(p); },
         [&](double f) {
           if (progress) progress("optimise", f);
         });
+    drop_unused_points(r.mesh);
   }
 
   stage("check");

@@ -20,6 +20,7 @@ SelfCheck check_mesh(const HexMesh& mesh) {
     r.reason = std::move(reason);
     return r;
   };
+  if (mesh.hexes.empty()) return fail("the mesh has no hexes");
   for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
     const Hex& h = mesh.hexes[c];
     if (std::set<int>(h.begin(), h.end()).size() != 8)
@@ -77,6 +78,14 @@ SelfCheck check_mesh(const HexMesh& mesh) {
     if (repeated || !std::binary_search(boundary_edges.begin(), boundary_edges.end(), std::make_pair(e.second, e.first)))
       return fail(fmt::format("the boundary is not a closed surface at the edge between nodes {} and {}",
                               e.first, e.second));
+  }
+  std::vector<char> used(mesh.points.size(), 0);
+  for (const Hex& h : mesh.hexes)
+    for (int v : h) used[v] = 1;
+  if (const auto it = std::find(used.begin(), used.end(), 0); it != used.end()) {
+    const std::size_t v = it - used.begin();
+    return fail(fmt::format("node {} ({:.6g}, {:.6g}, {:.6g}) belongs to no hex", v, mesh.points[v].x(),
+                            mesh.points[v].y(), mesh.points[v].z()));
   }
   return r;
 }

@@ -22,7 +22,7 @@ constexpr double kMinCornerScaledJacobian = 0.01;
 /// Checks: every cell is a hexahedron with 8 distinct nodes; every corner Jacobian determinant is
 /// positive and its scaled Jacobian at least kMinCornerScaledJacobian; every face is shared by one hex (boundary) or two (interior), never more, and an
 /// interior face's two hexes see it with opposite orientation; the boundary quads form a closed
-/// surface (each boundary edge in exactly two boundary quads).
+/// surface (each boundary edge in exactly two boundary quads); every node belongs to a hex.
 SelfCheck check_mesh(const HexMesh& mesh);
 
 }  // namespace plaster::mesher

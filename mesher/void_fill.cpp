@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -43,10 +44,63 @@ std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
 }
+
+// Interior dihedral angle (degrees) of the tet at its edge (v, a), whose other vertices are b, c.
+double dihedral_at_edge(const Vec3& v, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 u = (a - v).normalized();
+  const Vec3 pb = (b - v) - (b - v).dot(u) * u, pc = (c - v) - (c - v).dot(u) * u;
+  return std::atan2(pb.cross(pc).norm(), pb.dot(pc)) * 180.0 / M_PI;
+}
+
 }  // namespace
+
+// TetGen cannot remove these tets (all four vertices are on the fixed front), and their split
+// hexes get a corner at the shared edge's mid node whose three edges all run along the front:
+// its scaled Jacobian is about the sine of the dihedral, and no sliding of front nodes raises it.
+std::vector<char> tets_flat_on_front(const std::vector<std::array<int, 4>>& tets, const std::vector<Vec3>& points,
+                                     const front::Front& front) {
+  std::vector<char> removed(tets.size(), 0);
+  std::set<Key3> faces;
+  std::map<Key2, int> edges;  // front edge → number of front triangles using it (2), or −1 on a feature
+  for (std::size_t t = 0; t < front.corners.size(); ++t) {
+    const auto& c = front.corners[t];
+    faces.insert(key(c[0], c[1], c[2]));
+    for (int k = 0; k < 3; ++k) {
+      int& uses = edges[key(c[k], c[(k + 1) % 3])];
+      uses = front.feature[t][k] || uses < 0 ? -1 : uses + 1;
+    }
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t t = 0; t < tets.size(); ++t) {
+      if (removed[t]) continue;
+      const auto& q = tets[t];
+      // Face k of the tet leaves out vertex k.
+      std::array<bool, 4> on_front;
+      int n = 0;
+      for (int k = 0; k < 4; ++k)
+        n += on_front[k] = faces.count(key(q[(k + 1) % 4], q[(k + 2) % 4], q[(k + 3) % 4])) > 0;
+      if (n != 2) continue;
+      // The front faces leave out b and c; the edge they share is (v, a).
+      std::array<int, 2> far{}, shared{};
+      for (int k = 0, f = 0, e = 0; k < 4; ++k) (on_front[k] ? far[f++] : shared[e++]) = q[k];
+      const int v = shared[0], a = shared[1], b = far[0], c = far[1];
+      if (edges[key(v, a)] < 0 || edges.count(key(b, c))) continue;
+      if (dihedral_at_edge(points[v], points[a], points[b], points[c]) <= kFlatDihedral) continue;
+      removed[t] = 1;
+      changed = true;
+      faces.erase(key(v, a, b)), faces.erase(key(v, a, c));
+      faces.insert(key(v, b, c)), faces.insert(key(a, b, c));
+      edges.erase(key(v, a));
+      edges[key(b, c)] = 2;
+    }
+  }
+  return removed;
+}
 
 VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& name) {
   VoidFill out;
+  const bool front_is_boundary = mesh.hexes.empty();  // no layers: the front is the surface
   // Front corner nodes → TetGen point indices.
   std::vector<int> corner_nodes;
   std::map<int, int> local;
@@ -142,6 +196,13 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
       mesh.points.emplace_back(result.pointlist[3 * i], result.pointlist[3 * i + 1], result.pointlist[3 * i + 2]);
     }
   }
+  std::vector<std::array<int, 4>> tets(result.numberoftetrahedra);
+  for (int t = 0; t < result.numberoftetrahedra; ++t)
+    for (int k = 0; k < 4; ++k) tets[t][k] = node[result.tetrahedronlist[result.numberofcorners * t + k]];
+  std::vector<char> removed(tets.size(), 0);
+  if (front_is_boundary) removed = tets_flat_on_front(tets, mesh.points, inner);
+  out.peeled = static_cast<std::size_t>(std::count(removed.begin(), removed.end(), 1));
+
   // Mid and centre nodes: the front's on its edges and triangles, new ones inside.
   std::map<Key2, int> mid;
   std::map<Key3, int> face_centre;
@@ -160,9 +221,9 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
     if (inserted) mesh.points.push_back((mesh.points[a] + mesh.points[b] + mesh.points[c]) / 3.0);
     return it->second;
   };
-  for (int t = 0; t < result.numberoftetrahedra; ++t) {
-    std::array<int, 4> v;
-    for (int k = 0; k < 4; ++k) v[k] = node[result.tetrahedronlist[result.numberofcorners * t + k]];
+  for (std::size_t t = 0; t < tets.size(); ++t) {
+    if (removed[t]) continue;
+    std::array<int, 4> v = tets[t];
     const Vec3 &p0 = mesh.points[v[0]], &p1 = mesh.points[v[1]], &p2 = mesh.points[v[2]], &p3 = mesh.points[v[3]];
     if ((p1 - p0).dot((p2 - p0).cross(p3 - p0)) < 0) std::swap(v[2], v[3]);
     const int centre = static_cast<int>(mesh.points.size());

@@ -4,7 +4,9 @@
 #include "front/layers.h"
 #include "mesher/core/hex_mesh.h"
 
+#include <array>
 #include <string>
+#include <vector>
 
 namespace plaster::mesher {
 
@@ -14,6 +16,7 @@ struct VoidFill {
   std::size_t hexes = 0;     ///< 4 per tetrahedron, appended to the mesh
   std::size_t voids = 0;     ///< enclosed regions filled (bodies), cavities excluded
   std::string switches;      ///< the TetGen command line used
+  std::size_t peeled = 0;    ///< tets lying flat on the boundary, left out (no layers only)
 };
 
 /// Tetrahedralises the region enclosed by `inner` (a closed, outward-oriented, non-self-
@@ -23,7 +26,24 @@ struct VoidFill {
 /// tet (a,b,c,d) becomes 4 hexes (corner, 3 edge mids, 3 face centres, tet centre); on front
 /// triangles the front's own mid and centre nodes are used, so the result conforms to the layers;
 /// interior edges and faces get one node each. Appends points and hexes to `mesh`.
+/// When `mesh` has no hexes yet (no layers), the front is the mesh's boundary, and tets lying
+/// flat on it (two front faces at a non-feature edge with a dihedral above 160°) are left out:
+/// the boundary then takes the other diagonal of those two triangles, whose new boundary nodes
+/// are interior-numbered, and the front's mid and centre nodes of the two triangles and of their
+/// shared edge are left unused (the caller lets the new ones slide and drops the unused ones).
 /// Throws MeshingFailure naming TetGen's reason (and where, when it says) on failure.
 VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& name);
+
+/// Interior dihedral angle above which a tet with two faces on a boundary front is left out.
+inline constexpr double kFlatDihedral = 160.0;
+
+/// The tets (node ids into `points`) of a tetrahedralisation of the region inside `front` that
+/// lie flat on it, one flag per tet: two faces on the front, meeting at a front edge (v, a) that
+/// is not a feature, with an interior dihedral there above kFlatDihedral. Without such a tet the
+/// boundary takes the other diagonal (b, c) of its two front triangles, within the tet's
+/// thickness of the old one; a tet is flagged only when (b, c) is not a front edge already, so
+/// the boundary stays a 2-manifold, and the tets each removal uncovers are tested in turn.
+std::vector<char> tets_flat_on_front(const std::vector<std::array<int, 4>>& tets, const std::vector<Vec3>& points,
+                                     const front::Front& front);
 
 }  // namespace plaster::mesher

@@ -288,3 +288,14 @@ TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(MeshCommand, AShellWithoutAnyLayerIsAnErrorNotAnEmptyFile) {
+  // The wedge's 15° edge inverts the first layer's hexes: --shell-only has nothing to write.
+  const fs::path out = test::scratch("wedge_shell.vtu");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/wedge.stl") +
+                                   " --size 1 --shell-only -q -o " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("no hex layer could be added (36 hexes of the layer would be inverted)"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -53,6 +53,11 @@ TEST(SelfCheck, NamesEachDefect) {
   for (int k : {4, 5, 6, 7}) thin.points[thin.hexes[0][k]].z() = 0.05;
   EXPECT_TRUE(mesher::check_mesh(thin).ok);
 
+  EXPECT_EQ(reason(HexMesh{}), "the mesh has no hexes");
+  HexMesh orphan = test::grid_mesh(1, 1, 1);
+  orphan.points.emplace_back(5, 5, 5);
+  EXPECT_NE(reason(orphan).find("node 8 (5, 5, 5) belongs to no hex"), std::string::npos);
+
   HexMesh doubled = test::grid_mesh(1, 1, 1);
   doubled.hexes.push_back(doubled.hexes[0]);  // two hexes on the same spot
   EXPECT_NE(reason(doubled).find("not seen oppositely"), std::string::npos);

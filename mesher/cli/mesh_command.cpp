@@ -53,7 +53,8 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
                 {"stop_reason", r.layer_stop_reason},
                 {"collisions", r.layer_collisions}};
   j["regions"] = {{"layers", layer_hexes}, {"core", r.core.hexes}};
-  j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches}};
+  j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches},
+               {"peeled_tetrahedra", r.core.peeled}};
   j["optimisation"] = {{"moves", r.optimisation.moves},
                        {"min_scaled_jacobian_before", r.optimisation.min_scaled_jacobian_before},
                        {"mean_corner_condition_before", r.optimisation.mean_condition_before}};
