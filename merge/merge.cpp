@@ -236,9 +236,9 @@ int pairing_energies(const ReferenceCell& a, const ReferenceCell& b, const FaceP
   const CellEnergy energy_a(a, a.X, fa.data(), 4, c1);  // only the face nodes move
   const CellEnergy energy_b(b, b.X, fb.data(), 4, c1);
   int best = -1;
+  HexPoints xa = a.X, xb = b.X;  // every pairing overwrites all 4 face nodes of both
   for (int p = 0; p < 24; ++p) {
     const auto& q = face_pairings()[p];
-    HexPoints xa = a.X, xb = b.X;
     for (int i = 0; i < 4; ++i) {
       const Vec3 mid = 0.5 * (a.X.col(fa[i]) + b.X.col(fb[q[i]]));
       xa.col(fa[i]) = mid;
