@@ -156,6 +156,9 @@ CgResult minimise_fletcher_reeves(const Objective& f, Eigen::VectorXd& x, const 
     }
     x = x_trial;
     const double gg_new = g_trial.squaredNorm();
+    // Powell's restart: successive gradients far from orthogonal mean the directions have lost
+    // conjugacy, and Fletcher–Reeves then crawls; start again along −g.
+    const bool lost_conjugacy = std::abs(g_trial.dot(g)) >= 0.2 * gg_new;
     g = g_trial;
     ++r.iterations;
     r.history.push_back(f_new);
@@ -170,7 +173,10 @@ CgResult minimise_fletcher_reeves(const Objective& f, Eigen::VectorXd& x, const 
       r.status = CgStatus::small_gradient;
       break;
     }
-    d = -g + (gg_new / gg) * d;  // Fletcher–Reeves
+    if (lost_conjugacy)
+      d = -g;
+    else
+      d = -g + (gg_new / gg) * d;  // Fletcher–Reeves
     gg = gg_new;
   }
   return r;
