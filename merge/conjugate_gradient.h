@@ -21,7 +21,7 @@ struct CgOptions {
   double plateau = 1e-9;             ///< stop when |f_new − f_old| ≤ plateau · |f_old|
   double gradient_tolerance = 1e-8;  ///< stop when |g| ≤ gradient_tolerance · |g_0|
   double wolfe_delta = 1e-4;         ///< sufficient decrease δ (paper eq. 14), 0 < δ < σ
-  double wolfe_sigma = 0.1;          ///< curvature σ < ½ keeps Fletcher–Reeves directions descent
+  double wolfe_sigma = 0.4;          ///< curvature σ < ½ keeps Fletcher–Reeves directions descent
   double initial_step = 1.0;         ///< length of the first trial step along the first direction
 };
 
