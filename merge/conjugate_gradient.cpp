@@ -134,11 +134,13 @@ CgResult minimise_fletcher_reeves(const Objective& f, Eigen::VectorXd& x, const 
   double gg = g.squaredNorm();
   double alpha = o.initial_step / d.norm();
   r.status = CgStatus::max_iterations;
+  Eigen::Index since_restart = 0;  // steps along conjugate directions since d was last −g
   for (int it = 0; it < o.max_iterations; ++it) {
     double slope = g.dot(d);
-    if (!(slope < 0) || (it > 0 && it % n == 0)) {  // not descent, or periodic restart
+    if (!(slope < 0) || since_restart == n) {  // not descent, or n steps since the last restart
       d = -g;
       slope = -gg;
+      since_restart = 0;
     }
     // Initial trial: Newton's step along d, else the previously accepted step length. (N&W's
     // α_j g_jᵀd_j / g_{j+1}ᵀd_{j+1} overshot 5–20× on merges and cost 20% more evaluations.)
@@ -173,10 +175,13 @@ CgResult minimise_fletcher_reeves(const Objective& f, Eigen::VectorXd& x, const 
       r.status = CgStatus::small_gradient;
       break;
     }
-    if (lost_conjugacy)
+    if (lost_conjugacy) {
       d = -g;
-    else
+      since_restart = 0;
+    } else {
       d = -g + (gg_new / gg) * d;  // Fletcher–Reeves
+      ++since_restart;
+    }
     gg = gg_new;
   }
   return r;
