@@ -51,8 +51,8 @@ struct CgResult {
 /// (Powell's test |g_{j+1}·g_j| ≥ 0.2 |g_{j+1}|²: merges take 11.9 iterations instead of 13.3); step lengths meet the strong Wolfe conditions with
 /// 0 < δ < σ < 1 (eqs. 13–14). Each line search starts from Newton's step along d,
 /// −∇fᵀd / dᵀ∇²f d, when `curvature` is given and positive (on merges it meets the Wolfe
-/// conditions at once in 93% of steps, against 20% for the previous step length, which is the
-/// start otherwise). Buffers are allocated once.
+/// conditions at once in 99.9% of steps with σ = 0.4, and 93% with σ = 0.1, against 20% for the
+/// previous step length, which is the start otherwise). Buffers are allocated once.
 CgResult minimise_fletcher_reeves(const Objective& f, Eigen::VectorXd& x,
                                   const CgOptions& options = {}, const Curvature& curvature = {});
 
