@@ -157,7 +157,8 @@ CellEnergy::CellEnergy(const ReferenceCell& ref, const HexPoints& x, const int* 
 template <bool kWithGradient>
 double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient, GaussState* state) const {
   if (!corners_positive(x)) return kMaxEnergy;
-  std::array<GaussLanes, 9> F = fixed_part_;
+  std::array<GaussLanes, 9> F;  // lane by lane: as an array copy, a memcpy call per evaluation
+  for (int k = 0; k < 9; ++k) F[k] = fixed_part_[k];
   for (int m = 0; m < n_moving_; ++m) {
     const int i = moving_[m];
     const Vec3 u = x.col(i) - ref_->X.col(i);  // displacements keep precision far from the origin
@@ -213,7 +214,8 @@ double CellEnergy::energy_and_gradient(const HexPoints& x, HexPoints& gradient, 
 }
 
 double CellEnergy::curvature(const GaussState& state, const HexPoints& v) const {
-  std::array<GaussLanes, 9> dF{};
+  std::array<GaussLanes, 9> dF;  // zeroed lane by lane (as `dF{}` it was a memset call)
+  for (int k = 0; k < 9; ++k) dF[k] = GaussLanes{};
   for (int m = 0; m < n_moving_; ++m) {
     const int i = moving_[m];
     for (int a = 0; a < 3; ++a)
@@ -226,10 +228,11 @@ double CellEnergy::curvature(const GaussState& state, const HexPoints& v) const 
     dF_dF += dF[k] * dF[k];
   }
   // J M = cofᵀ ΔF, since F⁻¹ = cofᵀ / J.
-  std::array<GaussLanes, 9> JM{};
+  std::array<GaussLanes, 9> JM;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k) JM[3 * i + j] += state.cofactors[3 * k + i] * dF[3 * k + j];
+      JM[3 * i + j] = state.cofactors[i] * dF[j] + state.cofactors[3 + i] * dF[3 + j] +
+                      state.cofactors[6 + i] * dF[6 + j];
   GaussLanes JJ_trace_M2{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) JJ_trace_M2 += JM[3 * i + j] * JM[3 * j + i];
