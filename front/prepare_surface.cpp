@@ -153,6 +153,109 @@ WallThickness wall_thickness(const CgalMesh& m, double size) {
   }
   return w;
 }
+// Unmarks the feature curves shorter than `min_length`: chains of feature edges between vertices
+// with other than two feature edges (or closed loops), measured after each pass, so that a short
+// spur removed from a junction lets the chains through it join. A scan's noise bends edges past
+// the feature angle in short, branching runs (a bumpy blob: 9% of its edges), which as
+// constraints kept the remesher from smoothing it and folded the surface at every size; a real
+// edge of a part runs for many h. Returns how many edges were unmarked.
+std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<CEdge, bool>& feature,
+                                      double min_length) {
+  std::size_t dropped = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<int> degree(m.number_of_vertices(), 0);
+    for (CEdge e : m.edges())
+      if (feature[e]) ++degree[m.vertex(e, 0)], ++degree[m.vertex(e, 1)];
+    std::vector<char> seen(m.number_of_edges(), 0);
+    for (CEdge start : m.edges()) {
+      if (!feature[start] || seen[start]) continue;
+      // Walk both ways from `start` through vertices of feature degree 2.
+      std::vector<CEdge> chain = {start};
+      seen[start] = 1;
+      double length = std::sqrt(CGAL::squared_distance(m.point(m.vertex(start, 0)), m.point(m.vertex(start, 1))));
+      for (int side = 0; side < 2; ++side) {
+        auto h = side == 0 ? m.halfedge(start) : m.opposite(m.halfedge(start));
+        while (degree[m.target(h)] == 2) {
+          // The other feature edge at target(h).
+          auto next = CgalMesh::null_halfedge();
+          for (auto g : CGAL::halfedges_around_source(m.target(h), m))
+            if (feature[m.edge(g)] && m.edge(g) != m.edge(h)) next = g;
+          if (next == CgalMesh::null_halfedge() || seen[m.edge(next)]) break;  // closed loop
+          // A turn of more than 45° ends the curve too: a part's edges bend smoothly at the scale
+          // of its mesh (or meet at corners, which are junctions), a noisy crease zigzags.
+          const auto in = m.point(m.target(h)) - m.point(m.source(h));
+          const auto out_ = m.point(m.target(next)) - m.point(m.source(next));
+          if (in * out_ < std::cos(CGAL_PI / 4) * std::sqrt(in.squared_length() * out_.squared_length())) break;
+          seen[m.edge(next)] = 1;
+          chain.push_back(m.edge(next));
+          length += std::sqrt(CGAL::squared_distance(m.point(m.source(next)), m.point(m.target(next))));
+          h = next;
+        }
+      }
+      if (length >= min_length) continue;
+      for (CEdge e : chain) feature[e] = false;
+      dropped += chain.size();
+      changed = true;
+    }
+  }
+  return dropped;
+}
+// Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
+// (marked again on the result). With `drop_short_curves`, feature curves shorter than `size`
+// are treated as smooth first; returns how many edges that unmarked.
+std::size_t remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double size,
+                           const SurfaceOptions& options, bool drop_short_curves) {
+  const std::size_t smoothed = drop_short_curves ? drop_short_feature_curves(m, feature, size) : 0;
+  // Feature edges are constrained: split and collapsed along their curve but never flipped or
+  // smoothed, and feature corners (not exactly two feature edges) stay. Long feature edges are
+  // split first so the remesher can treat them like others. (relax_constraints, which slides
+  // feature vertices, moved them off a CAD cylinder's rims by 0.5 h in CGAL 5.5.)
+  auto corner = m.add_property_map<CVertex, bool>("v:corner", false).first;
+  for (CVertex v : m.vertices()) {
+    int n = 0;
+    for (auto h : CGAL::halfedges_around_target(v, m)) n += feature[m.edge(h)];
+    corner[v] = n > 0 && n != 2;
+  }
+  std::vector<CEdge> feature_edges;
+  for (CEdge e : m.edges())
+    if (feature[e]) feature_edges.push_back(e);
+  // CGAL splits edges above 4/3 and collapses below 4/5 of its target. Aiming it at 1.05 h puts
+  // the split threshold at 1.4 h, the top of the band users judge ([0.7 h, 1.4 h]); at h itself
+  // the uncollapsible short edges left 6% of a CAD part's edges below 0.7 h.
+  const double target = 1.05 * size;
+  PMP::split_long_edges(feature_edges, target, m, CGAL::parameters::edge_is_constrained_map(feature));
+  PMP::isotropic_remeshing(faces(m), target, m,
+                           CGAL::parameters::number_of_iterations(options.iterations)
+                               .edge_is_constrained_map(feature)
+                               .vertex_is_constrained_map(corner)
+                               .number_of_relaxation_steps(3));
+  // Feature vertices never move, so interior vertices can end up close to a feature curve and
+  // leave slivers along it (a cube at h = 1: 1.5% of triangles under 30°, the worst 11°).
+  // Angle smoothing with Delaunay flips (projected back onto the input) removes them.
+  auto on_feature = m.add_property_map<CVertex, bool>("v:on_feature", false).first;
+  for (CEdge e : m.edges())
+    if (feature[e]) on_feature[m.vertex(e, 0)] = on_feature[m.vertex(e, 1)] = true;
+  PMP::angle_and_area_smoothing(faces(m), m,
+                                CGAL::parameters::number_of_iterations(3)
+                                    .use_area_smoothing(false)
+                                    .use_safety_constraints(true)
+                                    .vertex_is_constrained_map(on_feature)
+                                    .edge_is_constrained_map(feature));
+  m.collect_garbage();
+  // Feature details far below h (a CAD step of 0.01 h between two feature corners) survive the
+  // remesher as needles and caps, and the hexes next to them are nearly flat (a scaled
+  // Jacobian of 4e-6 on a CAD housing). Needles (longest/shortest edge > 4) lose their short
+  // edge if it is at most 0.2 h and caps (an angle > 160°) of height up to 0.05 h are flipped,
+  // features or not — the surface moves by no more than that — and sharp edges are found again.
+  PMP::experimental::remove_almost_degenerate_faces(
+      faces(m), m, std::cos(160.0 * CGAL_PI / 180.0), 4.0, 0.2 * size,
+      CGAL::parameters::flip_triangle_height_threshold(0.05 * size));
+  m.collect_garbage();
+  PMP::detect_sharp_edges(m, options.feature_angle, feature);
+  if (drop_short_curves) drop_short_feature_curves(m, feature, size);
+  return smoothed;
+}
 }  // namespace
 
 PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& options,
@@ -186,53 +289,29 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
   auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;
   PMP::detect_sharp_edges(m, options.feature_angle, feature);
   if (options.remesh) {
-    // Feature edges are constrained: split and collapsed along their curve but never flipped or
-    // smoothed, and feature corners (not exactly two feature edges) stay. Long feature edges are
-    // split first so the remesher can treat them like others. (relax_constraints, which slides
-    // feature vertices, moved them off a CAD cylinder's rims by 0.5 h in CGAL 5.5.)
-    auto corner = m.add_property_map<CVertex, bool>("v:corner", false).first;
-    for (CVertex v : m.vertices()) {
-      int n = 0;
-      for (auto h : CGAL::halfedges_around_target(v, m)) n += feature[m.edge(h)];
-      corner[v] = n > 0 && n != 2;
+    // A scan's noise bends edges past the feature angle in short runs, and as constraints they
+    // keep the remesher from smoothing it out: the surface folds at every size (a bumpy blob
+    // failed from h 3.4 down to 1.2). If the surface self-intersects, it is remeshed again with
+    // the feature curves shorter than h treated as smooth. Not on the first try: on CAD parts
+    // those are real short edges between corners, and smoothing them let the remesher cut a
+    // corner of OpenCASCADE's `shape` by 1.6× the boundary tolerance.
+    const CgalMesh unremeshed = m;
+    remesh_to_size(m, feature, out.size, options, false);
+    bool folded = PMP::does_self_intersect(m);
+    if (folded) {
+      CgalMesh retry = unremeshed;
+      auto retry_feature = retry.property_map<CEdge, bool>("e:feature").first;
+      if (const std::size_t smoothed = remesh_to_size(retry, retry_feature, out.size, options, true);
+          smoothed > 0 && !PMP::does_self_intersect(retry)) {
+        m = std::move(retry);
+        feature = m.property_map<CEdge, bool>("e:feature").first;
+        folded = false;
+        out.warnings.push_back(fmt::format("{}: remeshed with {} sharp edges in curves shorter than the size {:.4g} "
+                                           "treated as smooth (noise or details below h): with them the surface "
+                                           "self-intersected", name, smoothed, out.size));
+      }
     }
-    std::vector<CEdge> feature_edges;
-    for (CEdge e : m.edges())
-      if (feature[e]) feature_edges.push_back(e);
-    // CGAL splits edges above 4/3 and collapses below 4/5 of its target. Aiming it at 1.05 h puts
-    // the split threshold at 1.4 h, the top of the band users judge ([0.7 h, 1.4 h]); at h itself
-    // the uncollapsible short edges left 6% of a CAD part's edges below 0.7 h.
-    const double target = 1.05 * out.size;
-    PMP::split_long_edges(feature_edges, target, m, CGAL::parameters::edge_is_constrained_map(feature));
-    PMP::isotropic_remeshing(faces(m), target, m,
-                             CGAL::parameters::number_of_iterations(options.iterations)
-                                 .edge_is_constrained_map(feature)
-                                 .vertex_is_constrained_map(corner)
-                                 .number_of_relaxation_steps(3));
-    // Feature vertices never move, so interior vertices can end up close to a feature curve and
-    // leave slivers along it (a cube at h = 1: 1.5% of triangles under 30°, the worst 11°).
-    // Angle smoothing with Delaunay flips (projected back onto the input) removes them.
-    auto on_feature = m.add_property_map<CVertex, bool>("v:on_feature", false).first;
-    for (CEdge e : m.edges())
-      if (feature[e]) on_feature[m.vertex(e, 0)] = on_feature[m.vertex(e, 1)] = true;
-    PMP::angle_and_area_smoothing(faces(m), m,
-                                  CGAL::parameters::number_of_iterations(3)
-                                      .use_area_smoothing(false)
-                                      .use_safety_constraints(true)
-                                      .vertex_is_constrained_map(on_feature)
-                                      .edge_is_constrained_map(feature));
-    m.collect_garbage();
-    // Feature details far below h (a CAD step of 0.01 h between two feature corners) survive the
-    // remesher as needles and caps, and the hexes next to them are nearly flat (a scaled
-    // Jacobian of 4e-6 on a CAD housing). Needles (longest/shortest edge > 4) lose their short
-    // edge if it is at most 0.2 h and caps (an angle > 160°) of height up to 0.05 h are flipped,
-    // features or not — the surface moves by no more than that — and sharp edges are found again.
-    PMP::experimental::remove_almost_degenerate_faces(
-        faces(m), m, std::cos(160.0 * CGAL_PI / 180.0), 4.0, 0.2 * out.size,
-        CGAL::parameters::flip_triangle_height_threshold(0.05 * out.size));
-    m.collect_garbage();
-    PMP::detect_sharp_edges(m, options.feature_angle, feature);
-    if (PMP::does_self_intersect(m))
+    if (folded)
       throw SizeTooCoarse(fmt::format(
           "{}: remeshing to size {:.4g} made the surface self-intersect (thin walls or gaps "
           "below the size); use a smaller --size",

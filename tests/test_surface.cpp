@@ -329,3 +329,19 @@ TEST(SurfacePreparation, WarnsAboutWallsThinnerThanTheSize) {
   EXPECT_NE(w.find("--size of 1.5 or less"), std::string::npos) << w;
   EXPECT_EQ(thin_warning(1.0), "");
 }
+
+TEST(SurfacePreparation, AScansNoiseIsNotKeptAsSharpEdges) {
+  // tests/data/noisy_blob.stl (models/src/noisy_blob.py 6 0.004): 82k triangles whose random
+  // radial noise bends 9% of the edges past the feature angle. Kept as feature curves they fold
+  // the remeshed surface; as smooth, the surface is a clean blob with a few sharp edges left.
+  const SurfaceMesh input = io::read_surface(test::source("tests/data/noisy_blob.stl"));
+  const std::vector<char> input_features = front::sharp_edges(input, 40);
+  const auto input_sharp = std::count(input_features.begin(), input_features.end(), 1);
+  EXPECT_GT(input_sharp, 10000);
+  const front::PreparedSurface s = front::prepare_surface(input, {}, "noisy_blob");
+  EXPECT_EQ(front::count_self_intersections(s.mesh), 0u);
+  EXPECT_LT(std::count(s.feature_edge.begin(), s.feature_edge.end(), 1), 100);
+  EXPECT_EQ(std::count_if(s.warnings.begin(), s.warnings.end(),
+                          [](const std::string& w) { return w.find("treated as smooth") != std::string::npos; }),
+            1);
+}
