@@ -154,11 +154,9 @@ WallThickness wall_thickness(const CgalMesh& m, double size) {
   return w;
 }
 // Unmarks the feature curves shorter than `min_length`: chains of feature edges between vertices
-// with other than two feature edges (or closed loops), measured after each pass, so that a short
-// spur removed from a junction lets the chains through it join. A scan's noise bends edges past
-// the feature angle in short, branching runs (a bumpy blob: 9% of its edges), which as
-// constraints kept the remesher from smoothing it and folded the surface at every size; a real
-// edge of a part runs for many h. Returns how many edges were unmarked.
+// with other than two feature edges (or closed loops), also ended where they turn by more than
+// 45°, measured again after each pass so that a short spur removed from a junction lets the
+// chains through it join. Returns how many edges were unmarked. (For noise: see prepare_surface.)
 std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<CEdge, bool>& feature,
                                       double min_length) {
   std::size_t dropped = 0;
@@ -201,6 +199,7 @@ std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
   }
   return dropped;
 }
+
 // Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
 // (marked again on the result). With `drop_short_curves`, feature curves shorter than `size`
 // are treated as smooth first; returns how many edges that unmarked.
