@@ -221,9 +221,8 @@ double CellEnergy::curvature(const GaussState& state, const HexPoints& v) const 
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) dF[3 * a + b] += v(a, i) * ref_->gradients[i][b];
   }
-  GaussLanes cof_dF{}, F_dF{}, dF_dF{};
+  GaussLanes F_dF{}, dF_dF{};
   for (int k = 0; k < 9; ++k) {
-    cof_dF += state.cofactors[k] * dF[k];
     F_dF += state.F[k] * dF[k];
     dF_dF += dF[k] * dF[k];
   }
@@ -236,7 +235,7 @@ double CellEnergy::curvature(const GaussState& state, const HexPoints& v) const 
   GaussLanes JJ_trace_M2{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) JJ_trace_M2 += JM[3 * i + j] * JM[3 * j + i];
-  const GaussLanes a = cof_dF * state.inverse_J;
+  const GaussLanes a = (JM[0] + JM[4] + JM[8]) * state.inverse_J;  // tr M
   const GaussLanes c = JJ_trace_M2 * state.inverse_J * state.inverse_J;
   const GaussLanes I1 = state.trace;
   return sum(state.weighted_j23 *

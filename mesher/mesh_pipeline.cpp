@@ -74,12 +74,11 @@ std::size_t flatten_front_nodes_of_inverted_hexes(HexMesh& mesh, const front::Fr
 
 // Removes the points no hex uses and renumbers the hexes' nodes to match.
 void drop_unused_points(HexMesh& mesh) {
+  const std::vector<char> used = points_in_hexes(mesh);
   std::vector<int> renumbered(mesh.points.size(), -1);
-  for (const Hex& h : mesh.hexes)
-    for (int v : h) renumbered[v] = 0;
   std::size_t kept = 0;
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    if (renumbered[v] == 0) mesh.points[kept] = mesh.points[v], renumbered[v] = static_cast<int>(kept++);
+    if (used[v]) mesh.points[kept] = mesh.points[v], renumbered[v] = static_cast<int>(kept++);
   mesh.points.resize(kept);
   for (Hex& h : mesh.hexes)
     for (int& v : h) v = renumbered[v];
@@ -162,9 +161,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
       for (const FaceUse& f : boundary_faces(r.mesh))
         for (int v : f.key)
           if (static_cast<std::size_t>(v) >= layers.surface_nodes) mobility[v] = kSlides;
-      std::vector<char> used(r.mesh.points.size(), 0);
-      for (const Hex& h : r.mesh.hexes)
-        for (int v : h) used[v] = 1;
+      const std::vector<char> used = points_in_hexes(r.mesh);
       for (std::size_t v = 0; v < layers.surface_nodes; ++v)
         if (!used[v]) mobility[v] = kFixed;
     }

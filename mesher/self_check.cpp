@@ -79,9 +79,7 @@ SelfCheck check_mesh(const HexMesh& mesh) {
       return fail(fmt::format("the boundary is not a closed surface at the edge between nodes {} and {}",
                               e.first, e.second));
   }
-  std::vector<char> used(mesh.points.size(), 0);
-  for (const Hex& h : mesh.hexes)
-    for (int v : h) used[v] = 1;
+  const std::vector<char> used = points_in_hexes(mesh);
   if (const auto it = std::find(used.begin(), used.end(), 0); it != used.end()) {
     const std::size_t v = it - used.begin();
     return fail(fmt::format("node {} ({:.6g}, {:.6g}, {:.6g}) belongs to no hex", v, mesh.points[v].x(),

@@ -29,4 +29,12 @@ inline HexPoints hex_points(const HexMesh& mesh, std::size_t c) {
   return x;
 }
 
+/// Per point of `mesh`, 1 if some hex uses it (node ids must be in range).
+inline std::vector<char> points_in_hexes(const HexMesh& mesh) {
+  std::vector<char> used(mesh.points.size(), 0);
+  for (const Hex& h : mesh.hexes)
+    for (int v : h) used[v] = 1;
+  return used;
+}
+
 }  // namespace plaster
