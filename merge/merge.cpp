@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory_resource>
 #include <numeric>
 
 namespace plaster::merge {
@@ -90,7 +91,8 @@ namespace {
 // The merge as a small mesh: the cells that touch a free point, each with its current corner
 // positions and the (corner, free index) of its moving corners. Evaluates Σ U and its gradient
 // restricted to the free points without gathering or allocating: set() writes the free points
-// straight into the cells that hold them.
+// straight into the cells that hold them. Its arrays come from `arena`, which a pair merge keeps
+// on the stack (heap blocks of a cell's 2.3 kB made malloc consolidate its free lists every merge).
 struct NodeSystem {
   struct ActiveCell {
     // Built in place: a copied temporary cost a 2 kB memmove and a 1.3 kB memset per cell.
@@ -104,11 +106,13 @@ struct NodeSystem {
     int n_moving;
     GaussState state;  // of the latest gradient evaluation, for curvature()
   };
-  std::vector<ActiveCell> active;
+  std::pmr::vector<ActiveCell> active;
 
   NodeSystem(std::span<const Vec3> points, std::span<const Hex> cells,
-             std::span<const ReferenceCell> references, std::span<const int> free_nodes, double c1) {
-    std::vector<int> slot(points.size(), -1);  // point → index in free_nodes, or −1
+             std::span<const ReferenceCell> references, std::span<const int> free_nodes, double c1,
+             std::pmr::memory_resource* arena)
+      : active(arena) {
+    std::pmr::vector<int> slot(points.size(), -1, arena);  // point → index in free_nodes, or −1
     active.reserve(cells.size());
     for (std::size_t i = 0; i < free_nodes.size(); ++i) slot[free_nodes[i]] = static_cast<int>(i);
     for (std::size_t k = 0; k < cells.size(); ++k) {
@@ -123,9 +127,10 @@ struct NodeSystem {
     }
   }
 
-  void set(const Eigen::VectorXd& v) {
+  template <class Vector>
+  void set(const Vector& v) {
     for (ActiveCell& c : active)
-      for (int m = 0; m < c.n_moving; ++m) c.x.col(c.moving[m][0]) = v.segment<3>(3 * c.moving[m][1]);
+      for (int m = 0; m < c.n_moving; ++m) c.x.col(c.moving[m][0]) = v.template segment<3>(3 * c.moving[m][1]);
   }
   double energy() const {
     double total = 0;
@@ -136,7 +141,8 @@ struct NodeSystem {
     }
     return total;
   }
-  double energy_and_gradient(Eigen::VectorXd& grad) {
+  template <class Vector>
+  double energy_and_gradient(Vector& grad) {
     grad.setZero();
     double total = 0;
     HexPoints g;
@@ -145,35 +151,38 @@ struct NodeSystem {
       if (u == kMaxEnergy) return kMaxEnergy;
       total += u;
       for (int m = 0; m < c.n_moving; ++m)  // eq. 41: a node's gradient sums over its cells
-        grad.segment<3>(3 * c.moving[m][1]) += g.col(c.moving[m][0]);
+        grad.template segment<3>(3 * c.moving[m][1]) += g.col(c.moving[m][0]);
     }
     return total;
   }
   // dᵀ∇²U d at the point of the latest energy_and_gradient: the cells' curvatures summed.
-  double curvature(const Eigen::VectorXd& d) const {
+  template <class Vector>
+  double curvature(const Vector& d) const {
     double total = 0;
     HexPoints v;
     for (const ActiveCell& c : active) {
-      for (int m = 0; m < c.n_moving; ++m) v.col(c.moving[m][0]) = d.segment<3>(3 * c.moving[m][1]);
+      for (int m = 0; m < c.n_moving; ++m) v.col(c.moving[m][0]) = d.template segment<3>(3 * c.moving[m][1]);
       total += c.energy.curvature(c.state, v);
     }
     return total;
   }
   // Second central difference of energy() along d, displacing the nodes by h.
-  double fd_curvature(Eigen::VectorXd v, const Eigen::VectorXd& d, double h) {
+  template <class Vector>
+  double fd_curvature(Vector v, const Vector& d, double h) {
     const double t = h / d.norm();
     set(v);
     const double e = energy();
-    set(v + t * d);
+    set(Vector(v + t * d));
     const double up = energy();
-    set(v - t * d);
+    set(Vector(v - t * d));
     const double down = energy();
     set(v);
     if (e == kMaxEnergy || up == kMaxEnergy || down == kMaxEnergy) return 0.0;
     return (up - 2 * e + down) / (t * t);
   }
   // Central differences of energy(), for the benchmark's comparison and the tests.
-  double energy_and_fd_gradient(Eigen::VectorXd v, Eigen::VectorXd& grad, double h) {
+  template <class Vector>
+  double energy_and_fd_gradient(Vector v, Vector& grad, double h) {
     set(v);
     const double e = energy();
     if (e == kMaxEnergy) return e;
@@ -192,19 +201,16 @@ struct NodeSystem {
     return e;
   }
 };
-}  // namespace
 
-CgResult optimise_nodes(std::span<Vec3> points, std::span<const Hex> cells,
-                        std::span<const ReferenceCell> references, std::span<const int> free_nodes,
-                        const MergeOptions& options) {
-  NodeSystem system(points, cells, references, free_nodes, options.c1);
-  double size = 0;
-  for (const ReferenceCell& r : references) size = std::max(size, cell_size(r.X));
+// The CG over the free nodes' coordinates, held in a Vector (fixed-size for a pair merge).
+template <class Vector>
+CgResult minimise_energy(NodeSystem& system, std::span<Vec3> points, std::span<const int> free_nodes,
+                         double size, const MergeOptions& options) {
   const double fd_step = 1e-6 * size;
   // With finite differences, every derivative the CG uses is a difference: the gradient and the
   // curvature along d at the latest point (kept for that), with 100× the step for the second one.
-  Eigen::VectorXd latest;
-  const Objective objective = [&](const Eigen::VectorXd& v, Eigen::VectorXd& grad) {
+  Vector latest;
+  const auto objective = [&](const Vector& v, Vector& grad) {
     if (options.finite_difference_gradient) {
       latest = v;
       return system.energy_and_fd_gradient(v, grad, fd_step);
@@ -212,18 +218,33 @@ CgResult optimise_nodes(std::span<Vec3> points, std::span<const Hex> cells,
     system.set(v);
     return system.energy_and_gradient(grad);
   };
-  const Curvature curvature = [&](const Eigen::VectorXd& d) {
+  const auto curvature = [&](const Vector& d) {
     if (options.finite_difference_gradient) return system.fd_curvature(latest, d, 100 * fd_step);
     return system.curvature(d);
   };
   CgOptions cg = options.cg;
   cg.initial_step *= 0.01 * size;  // first trial moves the nodes by ~1% of the cell size
-  Eigen::VectorXd v(3 * free_nodes.size());
-  for (std::size_t i = 0; i < free_nodes.size(); ++i) v.segment<3>(3 * i) = points[free_nodes[i]];
+  Vector v(3 * free_nodes.size());
+  for (std::size_t i = 0; i < free_nodes.size(); ++i) v.template segment<3>(3 * i) = points[free_nodes[i]];
   CgResult result = minimise_fletcher_reeves(objective, v, cg, curvature);
   // The last accepted (feasible) point.
-  for (std::size_t i = 0; i < free_nodes.size(); ++i) points[free_nodes[i]] = v.segment<3>(3 * i);
+  for (std::size_t i = 0; i < free_nodes.size(); ++i) points[free_nodes[i]] = v.template segment<3>(3 * i);
   return result;
+}
+}  // namespace
+
+CgResult optimise_nodes(std::span<Vec3> points, std::span<const Hex> cells,
+                        std::span<const ReferenceCell> references, std::span<const int> free_nodes,
+                        const MergeOptions& options) {
+  // Room for a pair merge's two cells and its point slots; larger systems spill to the heap.
+  alignas(64) std::array<std::byte, 3 * sizeof(NodeSystem::ActiveCell)> buffer;
+  std::pmr::monotonic_buffer_resource arena(buffer.data(), buffer.size());
+  NodeSystem system(points, cells, references, free_nodes, options.c1, &arena);
+  double size = 0;
+  for (const ReferenceCell& r : references) size = std::max(size, cell_size(r.X));
+  if (free_nodes.size() == 4)  // a pair merge's face
+    return minimise_energy<Eigen::Matrix<double, 12, 1>>(system, points, free_nodes, size, options);
+  return minimise_energy<Eigen::VectorXd>(system, points, free_nodes, size, options);
 }
 
 namespace {

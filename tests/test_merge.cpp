@@ -331,11 +331,11 @@ TEST(FletcherReeves, NewtonStartMeetsWolfeAtOnceOnAQuadratic) {
   const Eigen::MatrixXd A = B * B.transpose() + Eigen::MatrixXd::Identity(size, size);
   Eigen::VectorXd b(size);
   for (int i = 0; i < size; ++i) b(i) = n(rng);
-  const Objective f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
+  const auto f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
     g = A * x - b;
     return 0.5 * x.dot(A * x) - b.dot(x);
   };
-  const Curvature curvature = [&](const Eigen::VectorXd& d) { return d.dot(A * d); };
+  const auto curvature = [&](const Eigen::VectorXd& d) { return d.dot(A * d); };
   const Eigen::VectorXd solution = A.ldlt().solve(b);
   CgOptions options;
   options.plateau = 1e-14;
