@@ -58,15 +58,31 @@ Mat3 jacobian(const HexPoints& x, const Vec3& xi) { return x * shape_derivatives
 
 std::optional<Vec3> map_to_local(const HexPoints& x, const Vec3& X, double tol,
                                  int max_iterations) {
+  // x(ξ) as a polynomial, x = c0 + c1 ξ + c2 η + c3 ζ + c4 ξη + c5 ηζ + c6 ζξ + c7 ξηζ with
+  // c_k = ⅛ Σ_i m_k(node i) x_i, so that a Newton step costs a few dozen flops instead of the
+  // shape-function sums (the merge's face choice maps two points per merge).
+  Eigen::Matrix<double, 3, 8> c = Eigen::Matrix<double, 3, 8>::Zero();
+  for (int i = 0; i < 8; ++i) {
+    const Vec3& s = kHexNodeLocal[i];
+    const double m[8] = {1, s.x(), s.y(), s.z(), s.x() * s.y(), s.y() * s.z(), s.z() * s.x(),
+                         s.x() * s.y() * s.z()};
+    for (int k = 0; k < 8; ++k) c.col(k) += 0.125 * m[k] * x.col(i);
+  }
   Vec3 xi = Vec3::Zero();
   // Scale-free singularity test: compare det J with the cube of the element's size.
   const double size = (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm();
   const double tiny = 1e-14 * size * size * size;
   for (int it = 0; it < max_iterations; ++it) {
-    const Mat3 J = jacobian(x, xi);
+    const double u = xi.x(), v = xi.y(), w = xi.z();
+    Mat3 J;
+    J.col(0) = c.col(1) + v * c.col(4) + w * c.col(6) + v * w * c.col(7);
+    J.col(1) = c.col(2) + u * c.col(4) + w * c.col(5) + u * w * c.col(7);
+    J.col(2) = c.col(3) + v * c.col(5) + u * c.col(6) + u * v * c.col(7);
+    const Vec3 at = c.col(0) + u * c.col(1) + v * c.col(2) + w * c.col(3) + u * v * c.col(4) +
+                    v * w * c.col(5) + w * u * c.col(6) + u * v * w * c.col(7);
     const double det = J.determinant();
     if (!(std::abs(det) > tiny)) return std::nullopt;
-    const Vec3 delta = J.inverse() * (X - map_to_global(x, xi));
+    const Vec3 delta = J.inverse() * (X - at);
     xi += delta;
     if (!xi.allFinite()) return std::nullopt;
     if (delta.norm() < tol) return xi;
