@@ -4,6 +4,7 @@
 #include "mesher/core/hex_element.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <memory_resource>
 #include <numeric>
@@ -85,6 +86,86 @@ const std::array<std::array<int, 4>, 24>& face_pairings() {
     return all;
   }();
   return pairings;
+}
+
+namespace {
+// Lane k of chunk c stands for pairing 8c + k. For each face slot s of cell a, the slot of cell b
+// its node is merged with (q[s]); for each slot s of cell b, the slot of cell a merged with it.
+struct PairingLanes {
+  std::array<std::array<LaneIndices, 4>, 3> of_a, of_b;  // [chunk][slot]
+};
+
+const PairingLanes& pairing_lanes() {
+  static const PairingLanes lanes = [] {
+    PairingLanes l;
+    for (int p = 0; p < 24; ++p)
+      for (int s = 0; s < 4; ++s) {
+        const auto& q = face_pairings()[p];
+        l.of_a[p / 8][s][p % 8] = q[s];
+        l.of_b[p / 8][s][p % 8] = std::find(q.begin(), q.end(), s) - q.begin();
+      }
+    return l;
+  }();
+  return lanes;
+}
+
+// Bit p set when x's corners stay positive once its face nodes face[s] move to candidates[s][t]
+// with t = index[p / 8][s][p % 8]. Each non-face corner has one face neighbour, so its Jacobian
+// is linear in that neighbour's position: 4 dot products per slot, permuted into the lanes. The
+// 4 face corners are triple products over the lanes.
+std::uint32_t positive_corners_per_pairing(const HexPoints& x, const std::array<int, 4>& face,
+                                           const std::array<std::array<Vec3, 4>, 4>& candidates,
+                                           const std::array<std::array<LaneIndices, 4>, 3>& index) {
+  std::array<int, 8> slot;
+  slot.fill(-1);
+  for (int s = 0; s < 4; ++s) slot[face[s]] = s;
+  std::array<GaussLanes, 4> non_face{};  // [slot] lane t: the non-face neighbour's Jacobian
+  std::array<std::array<GaussLanes, 3>, 4> at{};  // [slot][axis] lane t: candidate position
+  for (int s = 0; s < 4; ++s)
+    for (int t = 0; t < 4; ++t)
+      for (int a = 0; a < 3; ++a) at[s][a][t] = candidates[s][t](a);
+  for (int c = 0; c < 8; ++c) {
+    if (slot[c] >= 0) continue;
+    const auto& n = kHexCornerNeighbours[c];
+    const int k = slot[n[0]] >= 0 ? 0 : slot[n[1]] >= 0 ? 1 : 2;  // the face neighbour
+    // det[e0 e1 e2] = e_k · (e_{k+1} × e_{k+2}), cyclic.
+    const Vec3 w = (x.col(n[(k + 1) % 3]) - x.col(c)).cross(x.col(n[(k + 2) % 3]) - x.col(c));
+    for (int t = 0; t < 4; ++t) non_face[slot[n[k]]][t] = (candidates[slot[n[k]]][t] - x.col(c)).dot(w);
+  }
+  std::uint32_t valid = 0;
+  for (int chunk = 0; chunk < 3; ++chunk) {
+    std::array<std::array<GaussLanes, 3>, 4> p;  // [slot][axis]: positions in this chunk's pairings
+    unsigned mask = 0xFF;
+    for (int s = 0; s < 4; ++s) {
+      for (int a = 0; a < 3; ++a) p[s][a] = permute(at[s][a], index[chunk][s]);
+      mask &= positive_lanes(permute(non_face[s], index[chunk][s]));
+    }
+    for (int s = 0; s < 4; ++s) {
+      const auto& n = kHexCornerNeighbours[face[s]];
+      GaussLanes e[3][3];  // [neighbour][axis]
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a)
+          e[k][a] = (slot[n[k]] >= 0 ? p[slot[n[k]]][a] : broadcast(x(a, n[k]))) - p[s][a];
+      const GaussLanes det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) +
+                             e[0][1] * (e[1][2] * e[2][0] - e[1][0] * e[2][2]) +
+                             e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+      mask &= positive_lanes(det);
+    }
+    valid |= mask << (8 * chunk);
+  }
+  return valid;
+}
+}  // namespace
+
+std::uint32_t pairings_with_positive_corners(const HexPoints& a, const HexPoints& b, const FacePair& faces) {
+  const auto& fa = kHexFaces[faces.face_a];
+  const auto& fb = kHexFaces[faces.face_b];
+  std::array<std::array<Vec3, 4>, 4> of_a, of_b;  // pair means, indexed from each cell's side
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) of_a[i][j] = of_b[j][i] = 0.5 * (a.col(fa[i]) + b.col(fb[j]));
+  const PairingLanes& lanes = pairing_lanes();
+  return positive_corners_per_pairing(a, fa, of_a, lanes.of_a) &
+         positive_corners_per_pairing(b, fb, of_b, lanes.of_b);
 }
 
 namespace {
@@ -250,25 +331,31 @@ CgResult optimise_nodes(std::span<Vec3> points, std::span<const Hex> cells,
 namespace {
 // U of both cells for each of the 24 pairings of the given faces, merged nodes at the pair means
 // (paper eq. 20), kMaxEnergy where a cell is invalid; returns the least-energy pairing or −1.
+// The corners of all 24 are checked first, 8 at a time, so only the pairings that keep both
+// cells' corners positive (3.5 of 24 in merge_bench) have their energies computed.
 int pairing_energies(const ReferenceCell& a, const ReferenceCell& b, const FacePair& faces,
                      double c1, std::array<double, 24>& energies) {
   const auto& fa = kHexFaces[faces.face_a];
   const auto& fb = kHexFaces[faces.face_b];
   const CellEnergy energy_a(a, a.X, fa.data(), 4, c1);  // only the face nodes move
   const CellEnergy energy_b(b, b.X, fb.data(), 4, c1);
+  const std::uint32_t valid = pairings_with_positive_corners(a.X, b.X, faces);
   int best = -1;
   HexPoints xa = a.X, xb = b.X;  // every pairing overwrites all 4 face nodes of both
   for (int p = 0; p < 24; ++p) {
+    energies[p] = kMaxEnergy;
+    if (!(valid >> p & 1)) continue;
     const auto& q = face_pairings()[p];
     for (int i = 0; i < 4; ++i) {
       const Vec3 mid = 0.5 * (a.X.col(fa[i]) + b.X.col(fb[q[i]]));
       xa.col(fa[i]) = mid;
       xb.col(fb[q[i]]) = mid;
     }
-    const double ua = energy_a.energy(xa);
-    const double u = ua == kMaxEnergy ? kMaxEnergy : ua + energy_b.energy(xb);
-    energies[p] = u < kMaxEnergy ? u : kMaxEnergy;
-    if (energies[p] < kMaxEnergy && (best < 0 || energies[p] < energies[best])) best = p;
+    const double ua = energy_a.energy_with_positive_corners(xa);
+    const double ub = energy_b.energy_with_positive_corners(xb);
+    if (ua == kMaxEnergy || ub == kMaxEnergy) continue;
+    energies[p] = ua + ub;
+    if (best < 0 || energies[p] < energies[best]) best = p;
   }
   return best;
 }

@@ -7,6 +7,7 @@
 #include "mesher/core/hex_mesh.h"
 
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -34,6 +35,12 @@ FacePair choose_faces(const HexPoints& a, const HexPoints& b);
 /// The 24 bijections between the 4 nodes of two faces: node kHexFaces[face_b][p[i]] of cell b is
 /// merged with node kHexFaces[face_a][i] of cell a.
 const std::array<std::array<int, 4>, 24>& face_pairings();
+
+/// Bit p set when pairing p of `faces` leaves every corner Jacobian of both cells positive with
+/// the merged nodes at the pair means (the corner half of step 2's validity test, 8 pairings per
+/// SIMD pass; equal to corners_positive on each merged cell).
+std::uint32_t pairings_with_positive_corners(const HexPoints& a, const HexPoints& b,
+                                             const FacePair& faces);
 
 /// How to optimise.
 struct MergeOptions {

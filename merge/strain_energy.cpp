@@ -6,9 +6,6 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#ifdef __AVX512F__
-#include <immintrin.h>
-#endif
 
 namespace plaster::merge {
 
@@ -19,25 +16,13 @@ GaussLanes neighbour0(GaussLanes v) { return __builtin_shufflevector(v, v, 1, 2,
 GaussLanes neighbour1(GaussLanes v) { return __builtin_shufflevector(v, v, 3, 0, 1, 2, 5, 6, 7, 4); }
 GaussLanes neighbour2(GaussLanes v) { return __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3); }
 
-GaussLanes broadcast(double v) { return GaussLanes{} + v; }
-
 double sum(GaussLanes v) {
   const auto h = __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3) + v;
   const auto q = __builtin_shufflevector(h, h, 2, 3, 0, 1, 2, 3, 0, 1) + h;
   return q[0] + q[1];
 }
 
-// One mask compare where AVX-512 has it (the lane-by-lane loop compiled to 8 scalar compares, a
-// tenth of an energy evaluation); false for NaN lanes either way.
-[[gnu::always_inline]] inline bool all_positive(GaussLanes v) {
-#ifdef __AVX512F__
-  return _mm512_cmp_pd_mask(v, __m512d{}, _CMP_GT_OQ) == 0xFF;
-#else
-  bool positive = true;
-  for (int g = 0; g < 8; ++g) positive &= v[g] > 0;
-  return positive;
-#endif
-}
+[[gnu::always_inline]] inline bool all_positive(GaussLanes v) { return positive_lanes(v) == 0xFF; }
 
 // The lane sums of 8 vectors at once (a transpose-and-add tree): lane k of the result is
 // sum(v[k]). Replaces 8 horizontal sums by 7 adds and 14 shuffles.
@@ -154,9 +139,9 @@ CellEnergy::CellEnergy(const ReferenceCell& ref, const HexPoints& x, const int* 
   }
 }
 
-template <bool kWithGradient>
+template <bool kWithGradient, bool kCheckCorners>
 double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient, GaussState* state) const {
-  if (!corners_positive(x)) return kMaxEnergy;
+  if (kCheckCorners && !corners_positive(x)) return kMaxEnergy;
   std::array<GaussLanes, 9> F;  // lane by lane: as an array copy, a memcpy call per evaluation
   for (int k = 0; k < 9; ++k) F[k] = fixed_part_[k];
   for (int m = 0; m < n_moving_; ++m) {
@@ -208,6 +193,10 @@ double CellEnergy::evaluate(const HexPoints& x, HexPoints* gradient, GaussState*
 }
 
 double CellEnergy::energy(const HexPoints& x) const { return evaluate<false>(x, nullptr, nullptr); }
+
+double CellEnergy::energy_with_positive_corners(const HexPoints& x) const {
+  return evaluate<false, false>(x, nullptr, nullptr);
+}
 
 double CellEnergy::energy_and_gradient(const HexPoints& x, HexPoints& gradient, GaussState* state) const {
   return evaluate<true>(x, &gradient, state);

@@ -1,6 +1,7 @@
 // Quasi neo-Hookean strain energy of a trilinear hex relative to its reference shape (paper §2–3).
 #pragma once
 
+#include "merge/lanes.h"
 #include "mesher/core/hex_mesh.h"
 
 #include <array>
@@ -11,11 +12,6 @@ namespace plaster::merge {
 
 /// The paper's MAX ENERGY: the energy of a configuration in which a cell is invalid.
 inline constexpr double kMaxEnergy = std::numeric_limits<double>::max();
-
-/// One value per 2×2×2 Gauss point (or per corner), so the 8 are evaluated together in SIMD
-/// lanes: a GCC/Clang vector, whose arithmetic is lane-wise and whose fixed lane permutations
-/// compile to single shuffles.
-using GaussLanes = double __attribute__((vector_size(64)));
 
 /// A cell's reference configuration X, precomputed: at each Gauss point g the shape-function
 /// gradients G_i = ∂N_i/∂X = J_ref⁻ᵀ ∂N_i/∂ξ and the quadrature weight det J_ref (Gauss weights 1).
@@ -51,6 +47,10 @@ class CellEnergy {
   /// invalid: det F ≤ 0 at a Gauss point (paper eq. 7) or a corner Jacobian ≤ 0 (stronger guard).
   double energy(const HexPoints& x) const;
 
+  /// energy(x) for an x whose corner Jacobians the caller has already found positive (a merge
+  /// checks its 24 pairings 8 at a time): only the Gauss-point guard is applied.
+  double energy_with_positive_corners(const HexPoints& x) const;
+
   /// energy(x) and ∂U/∂x_k for the moving nodes k (columns of `gradient`; the others are zero):
   /// ∂U/∂x_k = Σ_g det J_ref,g P_g G_k,g with P = ∂W/∂F = c1 J^(−2/3) (2F − ⅔ tr(FᵀF) F⁻ᵀ).
   /// `gradient` is unspecified when the result is kMaxEnergy. When `state` is given, the Gauss-point
@@ -64,7 +64,7 @@ class CellEnergy {
   double curvature(const GaussState& state, const HexPoints& v) const;
 
  private:
-  template <bool kWithGradient>
+  template <bool kWithGradient, bool kCheckCorners = true>
   double evaluate(const HexPoints& x, HexPoints* gradient, GaussState* state) const;
 
   const ReferenceCell* ref_;

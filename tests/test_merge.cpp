@@ -255,6 +255,58 @@ TEST(MergePair, TwistedPairingsGetMaxEnergy) {
   }
 }
 
+// Cells a and b with the face nodes merged at the pair means of pairing p (paper eq. 20).
+std::pair<HexPoints, HexPoints> merged_at_means(const HexPoints& a, const HexPoints& b,
+                                                const FacePair& faces, int p) {
+  HexPoints xa = a, xb = b;
+  const auto& fa = kHexFaces[faces.face_a];
+  const auto& fb = kHexFaces[faces.face_b];
+  const auto& q = face_pairings()[p];
+  for (int i = 0; i < 4; ++i) xa.col(fa[i]) = xb.col(fb[q[i]]) = 0.5 * (a.col(fa[i]) + b.col(fb[q[i]]));
+  return {xa, xb};
+}
+
+TEST(MergePair, PairingCornerMaskAgreesWithEachMergedCell) {
+  // The 8-lanes-at-once corner test of the 24 pairings against corners_positive on each merged
+  // cell, for every face pair of random cells in all three placements.
+  std::mt19937 rng(16);
+  int valid = 0, checked = 0;
+  for (int t = 0; t < 150; ++t) {
+    const auto [a, b] = test::random_hex_pair(rng, static_cast<test::Placement>(t % 3));
+    for (int fa = 0; fa < 6; ++fa)
+      for (int fb = 0; fb < 6; ++fb) {
+        const FacePair faces{fa, fb};
+        const std::uint32_t mask = pairings_with_positive_corners(a, b, faces);
+        for (int p = 0; p < 24; ++p) {
+          const auto [xa, xb] = merged_at_means(a, b, faces, p);
+          const bool expected = corners_positive(xa) && corners_positive(xb);
+          ASSERT_EQ(bool(mask >> p & 1), expected) << "pair " << t << " faces " << fa << fb << " pairing " << p;
+          valid += expected, ++checked;
+        }
+      }
+  }
+  EXPECT_GT(valid, checked / 50);  // both outcomes are exercised
+  EXPECT_LT(valid, checked / 2);
+}
+
+TEST(MergePair, PairingEnergiesAreTheMergedCellsEnergies) {
+  std::mt19937 rng(17);
+  for (int t = 0; t < 150; ++t) {
+    const auto [a, b] = test::random_hex_pair(rng, static_cast<test::Placement>(t % 3));
+    const PairMerge m = merge_hex_pair(a, b);
+    ASSERT_EQ(m.status, MergeStatus::merged);
+    const auto ref_a = make_reference_cell(a), ref_b = make_reference_cell(b);
+    for (int p = 0; p < 24; ++p) {
+      const auto [xa, xb] = merged_at_means(a, b, m.faces, p);
+      const double ua = strain_energy(*ref_a, xa), ub = strain_energy(*ref_b, xb);
+      if (ua == kMaxEnergy || ub == kMaxEnergy)
+        EXPECT_EQ(m.pairing_energies[p], kMaxEnergy) << "pair " << t << " pairing " << p;
+      else
+        EXPECT_NEAR(m.pairing_energies[p], ua + ub, 1e-12 * (ua + ub)) << "pair " << t << " pairing " << p;
+    }
+  }
+}
+
 TEST(MergePair, RandomPairsAreValidAndCgNeverRaisesTheEnergy) {
   std::mt19937 rng(14);
   for (int t = 0; t < 600; ++t) {
