@@ -64,7 +64,25 @@ bool contains(const HexPoints& x, const Vec3& p) {
   return xi && (xi->array().abs() <= 1.0).all();
 }
 
+// A face normal of either hex along which the two vertex sets' projections are apart. Their convex
+// hulls hold the trilinear hexes, the face triangles and every point the tests below look at, so
+// the pair cannot overlap: a separating-axis test that settles most neighbouring pairs the boxes
+// let through before their 144 triangle pairs (layers spent more time here than in smoothing).
+// Apart means by more than the rounding of the projections.
+bool separated_by_a_face_normal(const HexPoints& a, const HexPoints& b) {
+  const double reach = a.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff();
+  for (const HexPoints* x : {&a, &b})
+    for (const auto& f : kHexFaces) {
+      const Vec3 n = (x->col(f[2]) - x->col(f[0])).cross(x->col(f[3]) - x->col(f[1]));
+      const Eigen::Matrix<double, 1, 8> pa = n.transpose() * a, pb = n.transpose() * b;
+      const double gap = std::max(pb.minCoeff() - pa.maxCoeff(), pa.minCoeff() - pb.maxCoeff());
+      if (gap > 1e-9 * n.norm() * reach) return true;
+    }
+  return false;
+}
+
 bool overlap(const HexPoints& a, const HexPoints& b) {
+  if (separated_by_a_face_normal(a, b)) return false;
   const auto ta = face_triangles(a), tb = face_triangles(b);
   for (const Triangle& s : ta)
     for (const Triangle& t : tb)
