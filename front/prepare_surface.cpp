@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/intersection.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
@@ -273,6 +274,9 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
   for (CFace f : m.faces())
     if (before[f.idx()] != after[f.idx()]) flipped[component[f]] = 1;
   out.flipped_components = std::count(flipped.begin(), flipped.end(), 1);
+  // The input's own signed volume is negative for an inside-out part, which made every mesh of
+  // one look 200% off and the automatic size retry three times, ever finer.
+  out.volume = PMP::volume(m);
   if (out.flipped_components)
     out.warnings.push_back(fmt::format("{}: {} of {} components were inside-out and were flipped",
                                        name, out.flipped_components, out.components));

@@ -25,6 +25,7 @@ struct PreparedSurface {
   double size = 0;                 ///< the h used
   std::size_t components = 0;      ///< connected components (bodies and cavities)
   std::size_t flipped_components = 0;  ///< components whose orientation was reversed
+  double volume = 0;  ///< enclosed by the oriented input (cavities subtracted), before remeshing
   std::vector<std::string> warnings;
 };
 

@@ -119,7 +119,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
   r.size = surface.size;
   r.surface_triangles = surface.mesh.n_faces();
   for (char f : surface.feature_edge) r.surface_features += f;
-  r.input_volume = enclosed_volume(input);
+  r.input_volume = surface.volume;
   r.bounding_diagonal = front::bounding_diagonal(input);
 
   stage("layers");

@@ -277,6 +277,37 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   EXPECT_NE(tty.out.find(fmt::format("(retry at h {:.4g})", size)), std::string::npos) << tty.out;
 }
 
+TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
+  // Every face of the cube reversed: flipped and meshed at the default size, the volume compared
+  // with the oriented part's (it was compared with the input's negative one: "-200% off", and
+  // three needless retries, each finer).
+  SurfaceMesh cube = io::read_surface(test::source("models/cube.stl"));
+  SurfaceMesh inside_out;
+  for (auto v : cube.vertices()) inside_out.add_vertex(cube.point(v));
+  for (auto f : cube.faces()) {
+    std::vector<SurfaceMesh::VertexHandle> face;
+    for (auto v : cube.fv_range(f)) face.push_back(v);
+    std::reverse(face.begin(), face.end());
+    inside_out.add_face(face);
+  }
+  const fs::path input = test::scratch("inside_out_cube.stl");
+  io::write_surface(input, inside_out);
+  const fs::path out = test::scratch("inside_out_cube.vtu"), report = test::scratch("inside_out_cube.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + input.string() + " -o " + out.string() +
+                                   " -q --report " + report.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  const std::string warnings = j["warnings"].dump();
+  EXPECT_NE(warnings.find("inside-out"), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("volume"), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("too coarse"), std::string::npos) << warnings;
+  EXPECT_EQ(j["size"].get<double>(), front::default_size(io::read_surface(input)));  // no retry
+  EXPECT_LT(std::abs(j["check"]["volume_error"].get<double>()), 0.01);
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_NEAR(ind.volume, std::abs(surface_volume(cube)), 0.01 * ind.volume);
+}
+
 TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
   // With --size the user's choice stands: no retry, exit 1 with the reason, no file.
   const fs::path out = test::scratch("cone_too_coarse.vtu");

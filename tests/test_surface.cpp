@@ -217,6 +217,7 @@ TEST(SurfacePreparation, InsideOutSurfaceIsFlipped) {
     volume += p[0].dot(p[1].cross(p[2])) / 6;
   }
   EXPECT_NEAR(volume, 1.0 / 6, 1e-12);
+  EXPECT_NEAR(s.volume, 1.0 / 6, 1e-12);  // the volume the mesh is measured against
 }
 
 TEST(SurfacePreparation, NestedCavityIsKeptPointingIntoTheCavity) {
@@ -235,6 +236,9 @@ TEST(SurfacePreparation, NestedCavityIsKeptPointingIntoTheCavity) {
   const front::PreparedSurface s = front::prepare_surface(outer, o, "hollow");
   EXPECT_EQ(s.components, 2u);
   EXPECT_EQ(s.flipped_components, 1u);
+  // The solid between the spheres: 1 − ½³ of the outer one's volume.
+  const front::PreparedSurface solid = front::prepare_surface(copy, o, "sphere");
+  EXPECT_NEAR(s.volume, 0.875 * solid.volume, 1e-9 * solid.volume);
 }
 
 TEST(SurfacePreparation, SelfIntersectionIsRefusedWithCountAndLocation) {
