@@ -299,7 +299,7 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     if (q.inverted)
       c.problem = std::to_string(q.inverted) + " hexes of the layer would be inverted";
     else if (q.min_scaled_jacobian < options.min_scaled_jacobian)
-      c.problem = "a hex of the layer would have scaled Jacobian below " + std::to_string(options.min_scaled_jacobian);
+      c.problem = fmt::format("a hex of the layer would have scaled Jacobian below {:g}", options.min_scaled_jacobian);
     else if (automatic && q.mean_scaled_jacobian < options.min_mean_scaled_jacobian)
       c.problem = fmt::format("the layer's mean scaled Jacobian would be {:.3f}, below {}: no better than "
                               "the core it would squeeze", q.mean_scaled_jacobian, options.min_mean_scaled_jacobian);

@@ -129,6 +129,10 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
   r.hexes_per_layer = layers.hexes_per_layer;
   r.layer_stop_reason = layers.stop_reason;
   r.layer_collisions = layers.collisions;
+  if (options.layers.max_layers > static_cast<int>(r.hexes_per_layer.size()))
+    r.warnings.push_back(fmt::format("{}: {} of the {} layers asked for (--layers) were added; layer {}: {}", name,
+                                     r.hexes_per_layer.size(), options.layers.max_layers,
+                                     r.hexes_per_layer.size() + 1, r.layer_stop_reason));
 
   if (options.shell_only && r.mesh.hexes.empty())
     throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "

@@ -320,6 +320,26 @@ TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(MeshCommand, FewerLayersThanAskedForAreAWarningWithTheReason) {
+  // --layers 2 on the wedge, whose 15° edge inverts the first layer: the core fills the part, and
+  // the user is told why the layers asked for are not there.
+  const fs::path out = test::scratch("wedge_layers.vtu"), report = test::scratch("wedge_layers.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/wedge.stl") +
+                                   " --size 1 --layers 2 -o " + out.string() + " --report " + report.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string warning =
+      "0 of the 2 layers asked for (--layers) were added; layer 1: 36 hexes of the layer would be inverted";
+  EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_NE(j["warnings"].dump().find(warning), std::string::npos);
+  expect_valid(check_file(out));
+  // Layers that all fit say nothing.
+  const auto fits = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
+                                      " --size 1.2 --layers 2 -o " + test::scratch("sphere_layers.vtu").string());
+  ASSERT_EQ(fits.exit_code, 0) << fits.err;
+  EXPECT_EQ(fits.err.find("layers asked for"), std::string::npos) << fits.err;
+}
+
 TEST(MeshCommand, AShellWithoutAnyLayerIsAnErrorNotAnEmptyFile) {
   // The wedge's 15° edge inverts the first layer's hexes: --shell-only has nothing to write.
   const fs::path out = test::scratch("wedge_shell.vtu");
