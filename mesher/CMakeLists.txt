@@ -15,6 +15,7 @@ add_executable(plaster
   cli/quality_command.cpp
   cli/merge_command.cpp
   cli/surface_command.cpp
-  cli/mesh_command.cpp)
+  cli/mesh_command.cpp
+  cli/validators.cpp)
 target_link_libraries(plaster PRIVATE plaster_mesher plaster_front plaster_merge plaster_io plaster_core
   CLI11::CLI11 fmt::fmt)

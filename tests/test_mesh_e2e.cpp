@@ -145,6 +145,33 @@ TEST(MeshCommand, BadInputExitsTwoAndWritesNothing) {
   }
 }
 
+TEST(MeshCommand, AnOutputThatCannotBeWrittenOrABadSizeIsRefusedBeforeTheWork) {
+  // Found by hand: -o into a missing directory meshed the part and then failed as an "internal
+  // error" after VTK's own log; --size nan meant the default size.
+  const std::string cube = test::source("models/cube.stl");
+  const std::string nowhere = test::scratch("no_such_dir").string() + "/out";
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"mesh " + cube + " -o " + nowhere + ".vtu", "--output: cannot write " + nowhere + ".vtu: no directory"},
+           {"mesh " + cube + " -o " + test::scratch("ok.vtu").string() + " --report " + nowhere + ".json",
+            "--report: cannot write " + nowhere + ".json: no directory"},
+           {"mesh " + cube + " -o " + test::scratch("").string(), "it is a directory"},
+           {"surface " + cube + " -o " + nowhere + ".off", "--output: cannot write"},
+           {"quality " + cube + " -o " + nowhere + ".vtu", "--output: cannot write"},
+           {"mesh " + cube + " -o " + test::scratch("ok.vtu").string() + " --size nan", "--size: must be a positive number, not 'nan'"},
+           {"mesh " + cube + " -o " + test::scratch("ok.vtu").string() + " --size -1", "--size: must be a positive number"},
+           {"surface " + cube + " -o " + test::scratch("ok.off").string() + " --size 0", "--size: must be a positive number"},
+       }) {
+    const auto r = test::run_command(test::bin("plaster") + " " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(test::scratch("ok.vtu")));
+  EXPECT_FALSE(fs::exists(test::scratch("ok.off")));
+}
+
 class ShellModels : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShellModels, ShellOnlyWritesTheLayers) {

@@ -25,6 +25,13 @@ Action add_surface_command(CLI::App& app);
 /// --feature-angle, written into `options`.
 void add_surface_options(CLI::App& sub, front::SurfaceOptions& options);
 
+/// A finite number > 0 (CLI11's PositiveNumber let NaN through, which then meant "default").
+CLI::Validator positive_number();
+
+/// A file path whose directory exists and is writable, so an output that cannot be written is
+/// refused (exit 2) before the work rather than after it.
+CLI::Validator writable_file();
+
 /// `plaster merge PAIR -o MERGED [--json]`.
 Action add_merge_command(CLI::App& app);
 

@@ -55,7 +55,7 @@ Action add_merge_command(CLI::App& app) {
       "centre-line signal, the least-energy of 24 node pairings, then conjugate-gradient "
       "optimisation of the 4 merged nodes. The output holds the two hexes sharing 4 nodes.");
   sub->add_option("PAIR", o->pair, "mesh (.vtu, .vtk) holding exactly two valid hexahedra")->required();
-  sub->add_option("-o,--output", o->output, "merged pair (.vtu, .vtk)")->required();
+  sub->add_option("-o,--output", o->output, "merged pair (.vtu, .vtk)")->required()->check(writable_file());
   sub->add_flag("--json", o->json,
                 "print faces, pairing, the 24 pairing energies (null = MAX ENERGY, invalid) and "
                 "the CG energy history");

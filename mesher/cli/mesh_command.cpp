@@ -88,7 +88,10 @@ Action add_mesh_command(CLI::App& app) {
       "inward, the remaining void is filled with TetGen tetrahedra split into 4 hexes each, the "
       "mesh is smoothed and self-checked, and only a mesh that passes is written.");
   sub->add_option("IN", o->input, "closed surface")->required();
-  sub->add_option("-o,--output", o->output, "hex mesh: .vtu .vtk (with quality arrays), .exo (Exodus II), .msh (Gmsh 4.1), .inp (Abaqus C3D8)")->required();
+  sub->add_option("-o,--output", o->output,
+                  "hex mesh: .vtu .vtk (with quality arrays), .exo (Exodus II), .msh (Gmsh 4.1), .inp (Abaqus C3D8)")
+      ->required()
+      ->check(writable_file());
   add_surface_options(*sub, o->mesh.surface);
   sub->add_option("--layers", o->mesh.layers.max_layers,
                   "number of hex layers (default: automatic, until the fronts would collide, a layer "
@@ -97,10 +100,11 @@ Action add_mesh_command(CLI::App& app) {
   sub->add_flag("--shell-only", o->mesh.shell_only, "write only the layers (no core)");
   sub->add_option("--max-hexes", o->mesh.max_hexes,
                   "refuse inputs whose mesh would exceed this many hexes (default 20000000)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   sub->add_option("--report", o->report,
                   "write a report: JSON (quality, regions, seconds per stage), or with .html a "
-                  "self-contained page with histograms, the 20 worst hexes and seconds per stage");
+                  "self-contained page with histograms, the 20 worst hexes and seconds per stage")
+      ->check(writable_file());
   sub->add_flag("-q,--quiet", o->quiet, "no progress or summary on stderr");
   return [o] {
     const auto start = std::chrono::steady_clock::now();

@@ -28,11 +28,13 @@ Action add_quality_command(CLI::App& app) {
       "its 8 corners, 1 = ideal) and Knupp's corner condition number (3 = perfect corner).");
   sub->add_option("MESH", o->mesh, "hex mesh file (.vtu, .vtk)")->required();
   sub->add_flag("--json", o->json, "print one JSON object instead of a table");
-  sub->add_option("--html", o->html, "also write a self-contained HTML report (histograms, worst hexes)");
+  sub->add_option("--html", o->html, "also write a self-contained HTML report (histograms, worst hexes)")
+      ->check(writable_file());
   sub->add_option("--compare", o->compare,
                   "a second hex mesh to rate next to the first (e.g. another mesher's on the same model)");
   sub->add_option("-o,--output", o->output,
-                  "also write the hexes (.vtu/.vtk) with cell arrays scaled_jacobian and condition");
+                  "also write the hexes (.vtu/.vtk) with cell arrays scaled_jacobian and condition")
+      ->check(writable_file());
   return [o] {
     const io::HexMeshFile file = io::read_hex_mesh(o->mesh);
     const QualitySummary summary = summarize_quality(file.mesh);

@@ -33,7 +33,7 @@ void add_surface_options(CLI::App& sub, front::SurfaceOptions& options) {
   sub.add_option("--size", options.size,
                  "target edge length h (default: the median input edge, but at least 1/60 of the "
                  "bounding-box diagonal)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   sub.add_option("--feature-angle", options.feature_angle,
                  "dihedral angle in degrees above which an edge is kept as a sharp feature (default 40)")
       ->check(CLI::Range(0.0, 180.0));
@@ -53,7 +53,9 @@ Action add_surface_command(CLI::App& app) {
       "--quads the starting quad front (each triangle split into 3 quads). Quad input is "
       "triangulated first.");
   sub->add_option("IN", o->input, "closed surface")->required();
-  sub->add_option("-o,--output", o->output, "prepared surface (.off .stl .obj .ply .vtu)")->required();
+  sub->add_option("-o,--output", o->output, "prepared surface (.off .stl .obj .ply .vtu)")
+      ->required()
+      ->check(writable_file());
   add_surface_options(*sub, o->surface);
   sub->add_option("--iterations", o->surface.iterations, "remeshing iterations")->check(CLI::Range(0, 100));
   sub->add_flag("--quads", o->quads, "write the quad front instead of the triangles (not .stl)");
