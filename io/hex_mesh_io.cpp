@@ -124,11 +124,7 @@ Ptr<vtkUnstructuredGrid> read_grid(const std::filesystem::path& path) {
 }  // namespace
 
 HexMeshFile read_hex_mesh(const std::filesystem::path& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw InputError(fmt::format("{}: no such file", path.string()));
-  if (fs::file_size(path, ec) == 0) throw InputError(fmt::format("{}: empty file", path.string()));
+  check_input_file(path);
 
   Ptr<vtkUnstructuredGrid> grid;
   try {

@@ -218,11 +218,8 @@ std::size_t check_topology(const std::string& file, const std::vector<Point>& po
 }  // namespace
 
 SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* report) {
-  namespace fs = std::filesystem;
   const std::string file = path.string();
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError(fmt::format("{}: no such file", file));
-  if (fs::file_size(path, ec) == 0) throw InputError(fmt::format("{}: empty file", file));
+  check_input_file(path);
   check_surface_extension(path);
   check_header(path, file);
 

@@ -145,7 +145,7 @@ TEST(MeshCommand, BadInputExitsTwoAndWritesNothing) {
   }
 }
 
-TEST(MeshCommand, AnOutputThatCannotBeWrittenOrABadSizeIsRefusedBeforeTheWork) {
+TEST(MeshCommand, AnOutputThatCannotBeWrittenABadSizeOrADirectoryAsInputIsRefused) {
   // Found by hand: -o into a missing directory meshed the part and then failed as an "internal
   // error" after VTK's own log; --size nan meant the default size.
   const std::string cube = test::source("models/cube.stl");
@@ -163,6 +163,8 @@ TEST(MeshCommand, AnOutputThatCannotBeWrittenOrABadSizeIsRefusedBeforeTheWork) {
            {"mesh " + cube + " -o " + test::scratch("ok.vtu").string() + " --size nan", "--size: must be a positive number, not 'nan'"},
            {"mesh " + cube + " -o " + test::scratch("ok.vtu").string() + " --size -1", "--size: must be a positive number"},
            {"surface " + cube + " -o " + test::scratch("ok.off").string() + " --size 0", "--size: must be a positive number"},
+           {"mesh " + test::scratch("").string() + " -o " + test::scratch("ok.vtu").string(), "a directory, not a file"},
+           {"quality " + test::scratch("").string(), "a directory, not a file"},
        }) {
     const auto r = test::run_command(test::bin("plaster") + " " + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
