@@ -1,6 +1,8 @@
 // Atomic output by write-then-rename (see atomic_file.h).
 #include "io/atomic_file.h"
 
+#include "mesher/core/error.h"
+
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -21,7 +23,7 @@ void write_atomically(const std::filesystem::path& target,
     write(tmp);
     std::error_code ec;
     fs::rename(tmp, target, ec);
-    if (ec) throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp.string(),
+    if (ec) throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(),
                                                  target.string(), ec.message()));
   } catch (...) {
     std::error_code ignored;

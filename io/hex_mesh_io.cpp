@@ -246,7 +246,7 @@ void write_gmsh(const std::filesystem::path& tmp, const HexMesh& mesh) {
     out << "\n";
   }
   out << "$EndElements\n";
-  if (!out) throw std::runtime_error("write failed");
+  if (!out) throw OutputError("write failed");
 }
 
 // Abaqus input: nodes and C3D8 elements, 1-based ids.
@@ -262,7 +262,7 @@ void write_abaqus(const std::filesystem::path& tmp, const HexMesh& mesh) {
     for (int v : mesh.hexes[c]) out << ", " << v + 1;
     out << "\n";
   }
-  if (!out) throw std::runtime_error("write failed");
+  if (!out) throw OutputError("write failed");
 }
 
 // Exodus II input for VTK's writer: the grid as one element block plus the boundary as side set 1
@@ -350,7 +350,7 @@ void write_grid(const std::filesystem::path& path, vtkDataObject* grid) {
       run(Ptr<ExodusWriter>::New(), [](vtkExodusIIWriter& w) { w.WriteAllTimeStepsOff(); });
     }
     if (!ok || !messages.empty())
-      throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(),
+      throw OutputError(fmt::format("cannot write {}: {}", path.string(),
                                            first_vtk_message(messages)));
   });
 }
@@ -365,7 +365,7 @@ void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
       try {
         (ext == ".msh" ? write_gmsh : write_abaqus)(tmp, mesh);
       } catch (const std::runtime_error&) {
-        throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+        throw OutputError(fmt::format("cannot write {}", path.string()));
       }
     });
     return;

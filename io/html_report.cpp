@@ -2,6 +2,7 @@
 #include "io/html_report.h"
 
 #include "io/atomic_file.h"
+#include "mesher/core/error.h"
 #include "mesher/core/hex_element.h"
 
 #include <fmt/format.h>
@@ -91,7 +92,7 @@ void write_html_report(const std::string& path, const std::string& title, const 
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp);
     out << h;
-    if (!out) throw std::runtime_error("cannot write " + path);
+    if (!out) throw OutputError("cannot write " + path);
   });
 }
 

@@ -320,7 +320,7 @@ void write_surface(const std::filesystem::path& path, const SurfaceMesh& mesh) {
     const bool ok = OpenMesh::IO::write_mesh(mesh, tmp.string(), options, 17);
     omerr().enable();
     omlog().enable();
-    if (!ok) throw std::runtime_error(fmt::format("cannot write surface {}", path.string()));
+    if (!ok) throw OutputError(fmt::format("cannot write surface {}", path.string()));
   });
 }
 

@@ -91,7 +91,7 @@ TEST(HexMeshIo, FailedWriteLeavesNoFileAndKeepsTheOldOne) {
   EXPECT_FALSE(fs::exists(fresh));
   for (const auto& entry : fs::directory_iterator(path.parent_path()))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
-  EXPECT_THROW(io::write_hex_mesh(test::scratch("no/such/dir/x.vtu"), m), std::exception);
+  EXPECT_THROW(io::write_hex_mesh(test::scratch("no/such/dir/x.vtu"), m), OutputError);
 }
 
 TEST(HexMeshIo, OtherCellTypesAreCountedNotDropped) {

@@ -1,5 +1,5 @@
 // plaster: command-line entry; exit 0 ok, 2 bad input (message names file and defect), 1 meshing
-// failed (h too coarse, or an internal error).
+// failed (h too coarse), an output could not be written, or an internal error.
 #include "mesher/cli/commands.h"
 #include "mesher/core/error.h"
 
@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "plaster: error: {}\n", e.what());
     return 2;
   } catch (const plaster::MeshingFailure& e) {
+    fmt::print(stderr, "plaster: error: {}\n", e.what());
+    return 1;
+  } catch (const plaster::OutputError& e) {
     fmt::print(stderr, "plaster: error: {}\n", e.what());
     return 1;
   } catch (const std::exception& e) {

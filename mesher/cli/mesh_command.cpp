@@ -135,7 +135,7 @@ Action add_mesh_command(CLI::App& app) {
       io::write_atomically(o->report, [&](const std::filesystem::path& tmp) {
         std::ofstream out(tmp);
         out << j.dump(2) << "\n";
-        if (!out) throw std::runtime_error("cannot write report " + o->report);
+        if (!out) throw OutputError("cannot write report " + o->report);
       });
     }
     if (!o->quiet) {

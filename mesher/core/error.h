@@ -1,4 +1,4 @@
-// Error types that decide the CLI's exit code: bad input (2) versus meshing failure (1).
+// Error types that decide the CLI's exit code: bad input (2) versus a failure (1).
 #pragma once
 
 #include <stdexcept>
@@ -28,6 +28,12 @@ struct SizeTooCoarse : MeshingFailure {
 /// In practice this happens where h is coarse for a detail.
 struct SelfCheckFailed : MeshingFailure {
   using MeshingFailure::MeshingFailure;
+};
+
+/// An output could not be written after the work (disk full, the directory gone): nothing is left
+/// at the target (see io::write_atomically). The CLI exits with code 1 and the reason.
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace plaster
