@@ -23,8 +23,7 @@ void write_atomically(const std::filesystem::path& target,
     write(tmp);
     std::error_code ec;
     fs::rename(tmp, target, ec);
-    if (ec) throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(),
-                                                 target.string(), ec.message()));
+    if (ec) throw OutputError(fmt::format("cannot rename {} to {}: {}", tmp.string(), target.string(), ec.message()));
   } catch (...) {
     std::error_code ignored;
     fs::remove(tmp, ignored);

@@ -350,8 +350,7 @@ void write_grid(const std::filesystem::path& path, vtkDataObject* grid) {
       run(Ptr<ExodusWriter>::New(), [](vtkExodusIIWriter& w) { w.WriteAllTimeStepsOff(); });
     }
     if (!ok || !messages.empty())
-      throw OutputError(fmt::format("cannot write {}: {}", path.string(),
-                                           first_vtk_message(messages)));
+      throw OutputError(fmt::format("cannot write {}: {}", path.string(), first_vtk_message(messages)));
   });
 }
 }  // namespace

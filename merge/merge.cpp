@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cmath>
 #include <memory_resource>
-#include <numeric>
 
 namespace plaster::merge {
 
@@ -157,15 +156,32 @@ std::uint32_t positive_corners_per_pairing(const HexPoints& x, const std::array<
 }
 }  // namespace
 
-std::uint32_t pairings_with_positive_corners(const HexPoints& a, const HexPoints& b, const FacePair& faces) {
+namespace {
+// The 16 pair means of two faces' nodes (paper eq. 20), indexed from each cell's side:
+// of_a[i][j] = of_b[j][i] merges node kHexFaces[face_a][i] of a with kHexFaces[face_b][j] of b.
+struct PairMeans {
+  std::array<std::array<Vec3, 4>, 4> of_a, of_b;
+};
+
+PairMeans pair_means(const HexPoints& a, const HexPoints& b, const FacePair& faces) {
   const auto& fa = kHexFaces[faces.face_a];
   const auto& fb = kHexFaces[faces.face_b];
-  std::array<std::array<Vec3, 4>, 4> of_a, of_b;  // pair means, indexed from each cell's side
+  PairMeans m;
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) of_a[i][j] = of_b[j][i] = 0.5 * (a.col(fa[i]) + b.col(fb[j]));
+    for (int j = 0; j < 4; ++j) m.of_a[i][j] = m.of_b[j][i] = 0.5 * (a.col(fa[i]) + b.col(fb[j]));
+  return m;
+}
+
+std::uint32_t positive_corner_mask(const HexPoints& a, const HexPoints& b, const FacePair& faces,
+                                   const PairMeans& means) {
   const PairingLanes& lanes = pairing_lanes();
-  return positive_corners_per_pairing(a, fa, of_a, lanes.of_a) &
-         positive_corners_per_pairing(b, fb, of_b, lanes.of_b);
+  return positive_corners_per_pairing(a, kHexFaces[faces.face_a], means.of_a, lanes.of_a) &
+         positive_corners_per_pairing(b, kHexFaces[faces.face_b], means.of_b, lanes.of_b);
+}
+}  // namespace
+
+std::uint32_t pairings_with_positive_corners(const HexPoints& a, const HexPoints& b, const FacePair& faces) {
+  return positive_corner_mask(a, b, faces, pair_means(a, b, faces));
 }
 
 namespace {
@@ -339,18 +355,15 @@ int pairing_energies(const ReferenceCell& a, const ReferenceCell& b, const FaceP
   const auto& fb = kHexFaces[faces.face_b];
   const CellEnergy energy_a(a, a.X, fa.data(), 4, c1);  // only the face nodes move
   const CellEnergy energy_b(b, b.X, fb.data(), 4, c1);
-  const std::uint32_t valid = pairings_with_positive_corners(a.X, b.X, faces);
+  const PairMeans means = pair_means(a.X, b.X, faces);
+  const std::uint32_t valid = positive_corner_mask(a.X, b.X, faces, means);
   int best = -1;
   HexPoints xa = a.X, xb = b.X;  // every pairing overwrites all 4 face nodes of both
   for (int p = 0; p < 24; ++p) {
     energies[p] = kMaxEnergy;
     if (!(valid >> p & 1)) continue;
     const auto& q = face_pairings()[p];
-    for (int i = 0; i < 4; ++i) {
-      const Vec3 mid = 0.5 * (a.X.col(fa[i]) + b.X.col(fb[q[i]]));
-      xa.col(fa[i]) = mid;
-      xb.col(fb[q[i]]) = mid;
-    }
+    for (int i = 0; i < 4; ++i) xa.col(fa[i]) = xb.col(fb[q[i]]) = means.of_a[i][q[i]];
     const double ua = energy_a.energy_with_positive_corners(xa);
     const double ub = energy_b.energy_with_positive_corners(xb);
     if (ua == kMaxEnergy || ub == kMaxEnergy) continue;
