@@ -201,6 +201,32 @@ std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
   return dropped;
 }
 
+// Splits every edge longer than twice `length` into pieces of about `length` and triangulates the
+// faces around it again (CGAL's constrained Delaunay triangulation of each face in its plane);
+// the split pieces of a feature edge stay marked. The geometry is unchanged. CAD exports are
+// full of long, thin triangles (a cylinder's side as one strip), and the remesher splits a long
+// edge by fanning each piece to the opposite corner: a rod of length 200 h got corners of
+// valence 400, and every collapse next to one walks its whole ring (27 s for 12k triangles).
+void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double length) {
+  std::vector<CEdge> long_edges;
+  for (CEdge e : m.edges())
+    if (PMP::edge_length(e, m) > 8.0 * length) long_edges.push_back(e);
+  if (long_edges.empty()) return;
+  for (CEdge e : long_edges) {
+    const auto h = m.halfedge(e);
+    const Point a = m.point(m.source(h)), b = m.point(m.target(h));
+    const int pieces = static_cast<int>(std::ceil(std::sqrt(CGAL::squared_distance(a, b)) / length));
+    for (int k = 1; k < pieces; ++k) {
+      // g runs from the previous point to the new vertex; h keeps the rest, up to b.
+      const auto g = CGAL::Euler::split_edge(h, m);
+      m.point(m.target(g)) = a + (b - a) * (static_cast<double>(k) / pieces);
+      feature[m.edge(g)] = feature[e];
+    }
+  }
+  if (!PMP::triangulate_faces(m))
+    throw std::runtime_error("surface preparation: a face with split long edges could not be triangulated");
+}
+
 // Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
 // (marked again on the result). With `drop_short_curves`, feature curves shorter than `size`
 // are treated as smooth first; returns how many edges that unmarked.
@@ -211,6 +237,11 @@ std::size_t remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feat
   // smoothed, and feature corners (not exactly two feature edges) stay. Long feature edges are
   // split first so the remesher can treat them like others. (relax_constraints, which slides
   // feature vertices, moved them off a CAD cylinder's rims by 0.5 h in CGAL 5.5.)
+  // CGAL splits edges above 4/3 and collapses below 4/5 of its target. Aiming it at 1.05 h puts
+  // the split threshold at 1.4 h, the top of the band users judge ([0.7 h, 1.4 h]); at h itself
+  // the uncollapsible short edges left 6% of a CAD part's edges below 0.7 h.
+  const double target = 1.05 * size;
+  split_long_edges_evenly(m, feature, target);
   auto corner = m.add_property_map<CVertex, bool>("v:corner", false).first;
   for (CVertex v : m.vertices()) {
     int n = 0;
@@ -220,10 +251,6 @@ std::size_t remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feat
   std::vector<CEdge> feature_edges;
   for (CEdge e : m.edges())
     if (feature[e]) feature_edges.push_back(e);
-  // CGAL splits edges above 4/3 and collapses below 4/5 of its target. Aiming it at 1.05 h puts
-  // the split threshold at 1.4 h, the top of the band users judge ([0.7 h, 1.4 h]); at h itself
-  // the uncollapsible short edges left 6% of a CAD part's edges below 0.7 h.
-  const double target = 1.05 * size;
   PMP::split_long_edges(feature_edges, target, m, CGAL::parameters::edge_is_constrained_map(feature));
   PMP::isotropic_remeshing(faces(m), target, m,
                            CGAL::parameters::number_of_iterations(options.iterations)

@@ -166,6 +166,51 @@ TEST(SurfacePreparation, CadPartKeepsItsSharpEdges) {
   EXPECT_GT(output_features, 100u);
 }
 
+// A CAD export of a shaft: 48 sides, each one strip of two triangles 160 h long.
+TEST(SurfacePreparation, LongThinInputTrianglesAreRemeshedToTheSize) {
+  constexpr int kSides = 48;
+  constexpr double kRadius = 0.5, kLength = 40;
+  SurfaceMesh rod;
+  std::vector<SurfaceMesh::VertexHandle> bottom, top;
+  for (int k = 0; k < kSides; ++k) {
+    const double a = 2 * std::numbers::pi * k / kSides;
+    bottom.push_back(rod.add_vertex({kRadius * std::cos(a), kRadius * std::sin(a), 0}));
+    top.push_back(rod.add_vertex({kRadius * std::cos(a), kRadius * std::sin(a), kLength}));
+  }
+  const auto bottom_centre = rod.add_vertex({0, 0, 0}), top_centre = rod.add_vertex({0, 0, kLength});
+  for (int k = 0; k < kSides; ++k) {
+    const int j = (k + 1) % kSides;
+    rod.add_face(bottom[k], bottom[j], top[j]);
+    rod.add_face(bottom[k], top[j], top[k]);
+    rod.add_face(bottom_centre, bottom[j], bottom[k]);
+    rod.add_face(top_centre, top[k], top[j]);
+  }
+  front::SurfaceOptions o;
+  o.size = 0.25;
+  const front::PreparedSurface s = front::prepare_surface(rod, o, "rod");
+  const RemeshStats r = measure(rod, s);
+  EXPECT_GE(r.edges_in_band, 0.95);
+  EXPECT_GE(r.good_angles_25, 0.99);
+  EXPECT_LE(r.distance, 0.25 * s.size);
+  EXPECT_EQ(r.euler, euler(rod));
+  EXPECT_EQ(front::count_self_intersections(s.mesh), 0u);
+  // The two rims stay feature curves: every feature vertex is on one, and both are covered.
+  std::array<double, 2> rim_length{};
+  for (auto e : s.mesh.edges()) {
+    if (!s.feature_edge[e.idx()]) continue;
+    const auto h = s.mesh.halfedge_handle(e, 0);
+    const Vec3 a = point(s.mesh, s.mesh.from_vertex_handle(h)), b = point(s.mesh, s.mesh.to_vertex_handle(h));
+    for (const Vec3& p : {a, b}) {
+      EXPECT_NEAR(std::hypot(p.x(), p.y()), kRadius, 1e-9);
+      EXPECT_TRUE(std::abs(p.z()) < 1e-9 || std::abs(p.z() - kLength) < 1e-9) << p.transpose();
+    }
+    rim_length[a.z() > 0.5 * kLength] += (b - a).norm();
+  }
+  // Chords of about h on the input's 48-gon: 2% shorter at most; a missing edge would be 8%.
+  const double polygon = 2 * kSides * kRadius * std::sin(std::numbers::pi / kSides);
+  for (double l : rim_length) EXPECT_NEAR(l, 0.99 * polygon, 0.01 * polygon);
+}
+
 TEST(SurfacePreparation, DefaultSizeIsTheMedianEdgeButNotFinerThanADiagonalSixtieth) {
   const SurfaceMesh sphere = io::read_surface(test::source("models/sphere.stl"));
   EXPECT_EQ(front::default_size(sphere), front::median_edge_length(sphere));  // a coarse surface

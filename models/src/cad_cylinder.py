@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Writes a CAD-style STL of a cylinder (radius 5, height 12, 48 facets): caps as triangle fans and
-sides as 2 long triangles per facet, i.e. the slivers a CAD export produces. ASCII STL."""
+sides as 2 long triangles per facet, i.e. the slivers a CAD export produces. ASCII STL.
+Usage: cad_cylinder.py OUT.stl [RADIUS HEIGHT] (e.g. 0.5 100 for a shaft of long needles)."""
 import math
 import sys
 
 n, r, h = 48, 5.0, 12.0
+if len(sys.argv) == 4:
+    r, h = float(sys.argv[2]), float(sys.argv[3])
 ring = [(r * math.cos(2 * math.pi * k / n), r * math.sin(2 * math.pi * k / n)) for k in range(n)]
 tris = []
 for k in range(n):

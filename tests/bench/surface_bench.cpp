@@ -24,14 +24,19 @@ int main(int argc, char** argv) {
   CLI::App app{"Times surface preparation of a ~100k-triangle surface against gmsh"};
   std::string model = test::source("models/bracket_cad.stl");
   int triangles = 100000;
+  double size = 0;
   app.add_option("--model", model, "closed surface to densify and then remesh");
   app.add_option("--triangles", triangles, "size of the densified input");
+  app.add_option("--size", size,
+                 "time the model as it is (not densified), remeshed to this size: e.g. a CAD export's "
+                 "long, thin triangles");
   CLI11_PARSE(app, argc, argv);
 
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / fmt::format("plaster-surface-bench-{}", getpid());
   fs::create_directories(dir);
-  // Input: the model remeshed (untimed) to about `triangles` triangles, area-equivalent size.
+  // Input: the model as it is with --size, else remeshed (untimed) to about `triangles`
+  // triangles, area-equivalent size.
   const SurfaceMesh model_mesh = io::read_surface(model);
   double area = 0;
   for (auto f : model_mesh.faces()) {  // fan-triangulated polygon area
@@ -41,13 +46,13 @@ int main(int argc, char** argv) {
   }
   front::SurfaceOptions dense;
   dense.size = std::sqrt(area / (triangles * std::sqrt(3.0) / 4));
-  const SurfaceMesh input = front::prepare_surface(model_mesh, dense, model).mesh;
+  const SurfaceMesh input = size > 0 ? model_mesh : front::prepare_surface(model_mesh, dense, model).mesh;
   const fs::path input_path = dir / "input.stl";
   io::write_surface(input_path, input);
 
   // plaster: read + prepare at 1.5 × the input's edge length (a typical coarsening remesh).
   front::SurfaceOptions o;
-  o.size = 1.5 * dense.size;
+  o.size = size > 0 ? size : 1.5 * dense.size;
   auto start = std::chrono::steady_clock::now();
   const SurfaceMesh read = io::read_surface(input_path);
   const double read_seconds = seconds_since(start);
