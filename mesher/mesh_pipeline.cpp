@@ -204,24 +204,35 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   if (options.surface.size > 0) return mesh_at_size(input, options, options.surface.size, name, progress);
   // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
   // fails its check, which in practice happens where h is coarse for a detail, or misses the
-  // input's volume by more than 1%), 0.7 of it, up to three times within --max-hexes — a user
-  // who did not choose h expects a mesh, not advice. A mesh that passed its check but keeps
-  // missing the volume is returned from the last try, with the warning.
+  // input's volume by more than 1%), a smaller one, up to three times within --max-hexes — a user
+  // who did not choose h expects a mesh, not advice. After a failure the next size is 0.7 of the
+  // last; after a volume error it is the size where the error, modelled as c·h^p, would be 0.8%
+  // (within 0.3–0.7 of the last): p from the last two errors when there are two, else 2.5 (chords
+  // across curves lose volume as h² and more while h is near the part's thickness: a CAD-style
+  // shaft went 7.0, 2.7, 1.1% at h 0.7, 0.49, 0.34, so three tries of 0.7 ended off). A mesh that
+  // passed its check but keeps missing the volume is returned from the last try, with the warning.
   const double first = front::default_size(input);
   std::string first_reason;
   std::optional<MeshResult> valid;  // the latest mesh that passed its check
+  double size = first;
+  std::optional<std::pair<double, double>> last_error;  // (size, |volume error|) of the last mesh off
   for (int attempt = 0; attempt <= 3; ++attempt) {
-    const double size = first * std::pow(0.7, attempt);
     if (attempt > 0 && estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
     std::string reason;
+    double next = 0.7 * size;
     try {
       // A retry says so in the progress line, which would otherwise just start over.
       const Progress retry_progress = [&](const std::string& stage, double fraction) {
         progress(fmt::format("{:<8} (retry at h {:.4g})", stage, size), fraction);
       };
       valid = mesh_at_size(input, options, size, name, attempt > 0 && progress ? retry_progress : progress);
-      if (!(std::abs(volume_error(*valid)) > 0.01)) break;
+      const double error = std::abs(volume_error(*valid));
+      if (!(error > 0.01)) break;
       reason = fmt::format("{}: the mesh's volume is {:+.2g}% off the input's", name, 100 * volume_error(*valid));
+      const double p = last_error ? std::clamp(std::log(last_error->second / error) / std::log(last_error->first / size), 1.5, 4.0)
+                                  : 2.5;
+      next = size * std::clamp(std::pow(0.008 / error, 1.0 / p), 0.3, 0.7);
+      last_error = {size, error};
     } catch (const MeshingFailure& e) {
       if (!valid && attempt == 3)
         throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
@@ -230,6 +241,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     }
     // The reason without the file name that starts every message.
     if (first_reason.empty()) first_reason = reason.substr(std::min(reason.size(), name.size() + 2));
+    size = next;
   }
   if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
   if (valid->size != first)

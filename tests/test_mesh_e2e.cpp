@@ -2,6 +2,7 @@
 // independent checker (VTK's reader and Verdict, face sharing counted in this file).
 #include "front/prepare_surface.h"
 #include "io/surface_io.h"
+#include "tests/support/faceted_cylinder.h"
 #include "tests/support/run_command.h"
 #include "tests/support/vtk_reference.h"
 
@@ -15,6 +16,7 @@
 #include <set>
 #include <fstream>
 #include <map>
+#include <numbers>
 
 using namespace plaster;
 namespace fs = std::filesystem;
@@ -304,6 +306,26 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
                                      test::scratch("cone_and_cube_tty.vtu").string() + "' /dev/null");
   ASSERT_EQ(tty.exit_code, 0) << tty.out;
   EXPECT_NE(tty.out.find(fmt::format("(retry at h {:.4g})", size)), std::string::npos) << tty.out;
+}
+
+TEST(MeshCommand, WithoutSizeRetriesUntilTheVolumeOfAThinShaftIsWithinOnePercent) {
+  // A CAD-style shaft Ø1 × 60: the default size (diagonal / 60 = 1) fails, and meshes at the
+  // sizes below it lose 7% and 2.7% of the volume to chords across the round; three tries of
+  // 0.7 each ended 1.1% off. The retries must end within 1%, checked on the written file.
+  constexpr double kRadius = 0.5, kLength = 60;
+  constexpr int kSides = 48;
+  const fs::path input = test::scratch("shaft.stl");
+  io::write_surface(input, test::faceted_cylinder(kRadius, kLength, kSides));
+  const fs::path out = test::scratch("shaft.vtu"), report = test::scratch("shaft.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + input.string() + " -o " + out.string() +
+                                   " -q --report " + report.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_EQ(j["warnings"].dump().find("volume is"), std::string::npos) << j["warnings"].dump();
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  const double prism = 0.5 * kSides * kRadius * kRadius * std::sin(2 * std::numbers::pi / kSides) * kLength;
+  EXPECT_NEAR(ind.volume, prism, 0.01 * prism);
 }
 
 TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {

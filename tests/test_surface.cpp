@@ -4,6 +4,7 @@
 #include "front/quad_front.h"
 #include "io/surface_io.h"
 #include "mesher/core/error.h"
+#include "tests/support/faceted_cylinder.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -170,21 +171,7 @@ TEST(SurfacePreparation, CadPartKeepsItsSharpEdges) {
 TEST(SurfacePreparation, LongThinInputTrianglesAreRemeshedToTheSize) {
   constexpr int kSides = 48;
   constexpr double kRadius = 0.5, kLength = 40;
-  SurfaceMesh rod;
-  std::vector<SurfaceMesh::VertexHandle> bottom, top;
-  for (int k = 0; k < kSides; ++k) {
-    const double a = 2 * std::numbers::pi * k / kSides;
-    bottom.push_back(rod.add_vertex({kRadius * std::cos(a), kRadius * std::sin(a), 0}));
-    top.push_back(rod.add_vertex({kRadius * std::cos(a), kRadius * std::sin(a), kLength}));
-  }
-  const auto bottom_centre = rod.add_vertex({0, 0, 0}), top_centre = rod.add_vertex({0, 0, kLength});
-  for (int k = 0; k < kSides; ++k) {
-    const int j = (k + 1) % kSides;
-    rod.add_face(bottom[k], bottom[j], top[j]);
-    rod.add_face(bottom[k], top[j], top[k]);
-    rod.add_face(bottom_centre, bottom[j], bottom[k]);
-    rod.add_face(top_centre, top[k], top[j]);
-  }
+  const SurfaceMesh rod = test::faceted_cylinder(kRadius, kLength, kSides);
   front::SurfaceOptions o;
   o.size = 0.25;
   const front::PreparedSurface s = front::prepare_surface(rod, o, "rod");
