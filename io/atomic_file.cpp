@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 #include <unistd.h>
@@ -29,6 +32,18 @@ void write_atomically(const std::filesystem::path& target,
     fs::remove(tmp, ignored);
     throw;
   }
+}
+
+void write_stream_atomically(const std::filesystem::path& target, const std::function<void(std::ostream& out)>& write) {
+  write_atomically(target, [&](const std::filesystem::path& tmp) {
+    const auto failed = [&] { return OutputError(fmt::format("cannot write {}: {}", target.string(), std::strerror(errno))); };
+    errno = 0;
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw failed();
+    write(out);
+    out.close();
+    if (out.fail()) throw failed();
+  });
 }
 
 }  // namespace plaster::io

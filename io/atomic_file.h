@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <ostream>
 
 namespace plaster::io {
 
@@ -11,5 +12,10 @@ namespace plaster::io {
 /// propagates: a failure never leaves a partial or stale file at `target`.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path& tmp)>& write);
+
+/// write_atomically through a stream: write(out) fills a binary std::ofstream on the temporary,
+/// which is then closed and checked, so a full disk or a file-size limit met anywhere, the last
+/// flush included, is an OutputError with the system's reason instead of a short file.
+void write_stream_atomically(const std::filesystem::path& target, const std::function<void(std::ostream& out)>& write);
 
 }  // namespace plaster::io

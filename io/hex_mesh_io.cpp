@@ -230,8 +230,7 @@ class ExodusWriter : public vtkExodusIIWriter {
 vtkStandardNewMacro(ExodusWriter);
 
 // Gmsh 4.1 ASCII: one volume entity holding all nodes and all hexahedra (element type 5).
-void write_gmsh(const std::filesystem::path& tmp, const HexMesh& mesh) {
-  std::ofstream out(tmp);
+void write_gmsh(std::ostream& out, const HexMesh& mesh) {
   out.precision(17);
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   out << "$Entities\n0 0 0 1\n1 0 0 0 0 0 0 0 0\n$EndEntities\n";
@@ -246,12 +245,10 @@ void write_gmsh(const std::filesystem::path& tmp, const HexMesh& mesh) {
     out << "\n";
   }
   out << "$EndElements\n";
-  if (!out) throw OutputError("write failed");
 }
 
 // Abaqus input: nodes and C3D8 elements, 1-based ids.
-void write_abaqus(const std::filesystem::path& tmp, const HexMesh& mesh) {
-  std::ofstream out(tmp);
+void write_abaqus(std::ostream& out, const HexMesh& mesh) {
   out.precision(17);
   out << "*HEADING\nplaster all-hex mesh\n*NODE\n";
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
@@ -262,7 +259,6 @@ void write_abaqus(const std::filesystem::path& tmp, const HexMesh& mesh) {
     for (int v : mesh.hexes[c]) out << ", " << v + 1;
     out << "\n";
   }
-  if (!out) throw OutputError("write failed");
 }
 
 // Exodus II input for VTK's writer: the grid as one element block plus the boundary as side set 1
@@ -325,33 +321,54 @@ Ptr<vtkMultiBlockDataSet> exodus_blocks(const HexMesh& mesh, Ptr<vtkUnstructured
   return root;
 }
 
+// VTK's XML and legacy writers fill a string that is then written through a checked stream: on
+// a full disk VTK 9.1's XML writer frees its position arrays twice and aborts. Exodus goes
+// through netCDF, which needs a file name (and fails cleanly).
 void write_grid(const std::filesystem::path& path, vtkDataObject* grid) {
   const std::string ext = lower_extension(path);
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    int ok = 0;
-    std::string messages;
-    // One VTK writer per format; `configure` sets its format-specific options.
-    const auto run = [&](auto writer, const auto& configure) {
-      VtkMessages capture(writer);
-      writer->SetFileName(tmp.c_str());
-      writer->SetInputData(grid);
-      configure(*writer);
-      ok = writer->Write();
-      messages = capture.text;
-    };
-    if (ext == ".vtu") {
-      run(Ptr<vtkXMLUnstructuredGridWriter>::New(), [](vtkXMLUnstructuredGridWriter& w) {
-        w.SetDataModeToBinary();
-        w.SetCompressorTypeToZLib();
-      });
-    } else if (ext == ".vtk") {
-      run(Ptr<vtkUnstructuredGridWriter>::New(), [](vtkUnstructuredGridWriter& w) { w.SetFileTypeToBinary(); });
-    } else {
-      run(Ptr<ExodusWriter>::New(), [](vtkExodusIIWriter& w) { w.WriteAllTimeStepsOff(); });
-    }
+  int ok = 0;
+  std::string messages;
+  // One VTK writer per format; `configure` sets its destination and format-specific options.
+  const auto run = [&](auto writer, const auto& configure) {
+    VtkMessages capture(writer);
+    writer->SetInputData(grid);
+    configure(*writer);
+    ok = writer->Write();
+    messages = capture.text;
+  };
+  const auto check = [&] {
     if (!ok || !messages.empty())
       throw OutputError(fmt::format("cannot write {}: {}", path.string(), first_vtk_message(messages)));
-  });
+  };
+  if (ext == ".vtu") {
+    auto writer = Ptr<vtkXMLUnstructuredGridWriter>::New();
+    run(writer, [](vtkXMLUnstructuredGridWriter& w) {
+      w.WriteToOutputStringOn();
+      w.SetDataModeToBinary();
+      w.SetCompressorTypeToZLib();
+    });
+    check();
+    const std::string text = writer->GetOutputString();
+    write_stream_atomically(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
+  } else if (ext == ".vtk") {
+    auto writer = Ptr<vtkUnstructuredGridWriter>::New();
+    run(writer, [](vtkUnstructuredGridWriter& w) {
+      w.WriteToOutputStringOn();
+      w.SetFileTypeToBinary();
+    });
+    check();
+    write_stream_atomically(path, [&](std::ostream& out) {
+      out.write(writer->GetOutputString(), static_cast<std::streamsize>(writer->GetOutputStringLength()));
+    });
+  } else {
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+      run(Ptr<ExodusWriter>::New(), [&](vtkExodusIIWriter& w) {
+        w.SetFileName(tmp.c_str());
+        w.WriteAllTimeStepsOff();
+      });
+      check();
+    });
+  }
 }
 }  // namespace
 
@@ -360,13 +377,7 @@ void write_hex_mesh(const std::filesystem::path& path, const HexMesh& mesh,
                     const std::vector<NamedArray>& point_arrays) {
   const std::string ext = lower_extension(path);
   if (ext == ".msh" || ext == ".inp") {
-    write_atomically(path, [&](const std::filesystem::path& tmp) {
-      try {
-        (ext == ".msh" ? write_gmsh : write_abaqus)(tmp, mesh);
-      } catch (const std::runtime_error&) {
-        throw OutputError(fmt::format("cannot write {}", path.string()));
-      }
-    });
+    write_stream_atomically(path, [&](std::ostream& out) { (ext == ".msh" ? write_gmsh : write_abaqus)(out, mesh); });
     return;
   }
   check_hex_mesh_extension(path);

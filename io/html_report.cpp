@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numeric>
 #include <stdexcept>
 
@@ -89,11 +88,7 @@ void write_html_report(const std::string& path, const std::string& title, const 
     h += "</table>\n";
   }
   h += "</body></html>\n";
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
-    std::ofstream out(tmp);
-    out << h;
-    if (!out) throw OutputError("cannot write " + path);
-  });
+  write_stream_atomically(path, [&](std::ostream& out) { out << h; });
 }
 
 }  // namespace plaster::io

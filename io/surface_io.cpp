@@ -312,12 +312,13 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
 
 void write_surface(const std::filesystem::path& path, const SurfaceMesh& mesh) {
   check_surface_extension(path);
-  write_atomically(path, [&](const std::filesystem::path& tmp) {
+  // Through a checked stream: OpenMesh's writers report success even when the disk filled up.
+  write_stream_atomically(path, [&](std::ostream& out) {
     OpenMesh::IO::Options options = OpenMesh::IO::Options::Default;
     if (lower_extension(path) == ".stl") options += OpenMesh::IO::Options::Binary;
     omerr().disable();  // OpenMesh logs to stdout/stderr itself; our error says what failed
     omlog().disable();
-    const bool ok = OpenMesh::IO::write_mesh(mesh, tmp.string(), options, 17);
+    const bool ok = OpenMesh::IO::write_mesh(mesh, out, lower_extension(path), options, 17);
     omerr().enable();
     omlog().enable();
     if (!ok) throw OutputError(fmt::format("cannot write surface {}", path.string()));

@@ -147,6 +147,35 @@ TEST(MeshCommand, BadInputExitsTwoAndWritesNothing) {
   }
 }
 
+TEST(Outputs, AFileThatFillsTheDiskIsAnErrorAndLeavesNothing) {
+  // A file-size limit of 64 KiB (with SIGXFSZ ignored a write past it fails, as on a full disk).
+  // Found by hand: OpenMesh's surface writers reported success and left the first 64 KiB as the
+  // output (exit 0), and VTK's XML writer freed an array twice and aborted, leaving its temporary.
+  const fs::path dir = test::scratch("full_disk");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto limited = [](const std::string& args) {
+    return test::run_command("ulimit -f 64; trap '' XFSZ; " + test::bin("plaster") + " " + args);
+  };
+  const std::string hexes = test::source("models/sphere_hex.vtk"), torus = test::source("models/torus.stl");
+  for (const std::string ext : {".vtu", ".vtk", ".msh", ".inp", ".exo"}) {
+    const fs::path out = dir / ("hexes" + ext);
+    const auto r = limited("quality " + hexes + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << ext << "\n" << r.err;
+    EXPECT_NE(r.err.find("plaster: error: cannot write " + out.string()), std::string::npos) << r.err;
+  }
+  for (const std::string ext : {".off", ".stl", ".obj", ".ply", ".vtu"}) {
+    const fs::path out = dir / ("surface" + ext);
+    const auto r = limited("surface " + torus + " --size 0.5 -o " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << ext << "\n" << r.err;
+    EXPECT_NE(r.err.find("cannot write " + out.string() + ": File too large"), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir)) << "outputs or temporaries left behind";
+  // Under the limit everything is written as usual.
+  const auto small = limited("surface " + torus + " --size 2 -o " + (dir / "small.off").string());
+  EXPECT_EQ(small.exit_code, 0) << small.err;
+}
+
 TEST(MeshCommand, AnOutputThatCannotBeWrittenABadSizeOrADirectoryAsInputIsRefused) {
   // Found by hand: -o into a missing directory meshed the part and then failed as an "internal
   // error" after VTK's own log; --size nan meant the default size.

@@ -16,7 +16,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <sys/resource.h>
@@ -132,11 +131,7 @@ Action add_mesh_command(CLI::App& app) {
       io::write_html_report(o->report, o->input + " → " + o->output, r.mesh, q, arrays, 20, seconds);
     } else if (!o->report.empty()) {
       const nlohmann::json j = report_json(o->input, o->output, r, q, total);
-      io::write_atomically(o->report, [&](const std::filesystem::path& tmp) {
-        std::ofstream out(tmp);
-        out << j.dump(2) << "\n";
-        if (!out) throw OutputError("cannot write report " + o->report);
-      });
+      io::write_stream_atomically(o->report, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
     }
     if (!o->quiet) {
       if (show) fmt::print(stderr, "\r");
