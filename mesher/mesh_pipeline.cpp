@@ -11,7 +11,6 @@
 #include <cmath>
 #include <map>
 #include <optional>
-#include <set>
 #include <stdexcept>
 
 namespace plaster::mesher {
@@ -43,35 +42,6 @@ SurfaceMesh boundary_surface(const HexMesh& mesh) {
   }
   return m;
 }
-// Puts the mid and centre nodes of the front's patches that belong to inverted hexes among
-// mesh.hexes[first, end) back at their edge midpoints and centroids; returns how many moved.
-std::size_t flatten_front_nodes_of_inverted_hexes(HexMesh& mesh, const front::Front& front, std::size_t first) {
-  std::map<int, std::vector<int>> flat_of;  // front mid or centre node → the corners it is the mean of
-  for (std::size_t t = 0; t < front.corners.size(); ++t) {
-    const auto& k = front.corners[t];
-    for (int e = 0; e < 3; ++e) flat_of[front.mids[t][e]] = {k[e], k[(e + 1) % 3]};
-    flat_of[front.centres[t]] = {k[0], k[1], k[2]};
-  }
-  // A mid node is in the splits of two tets: putting it back can invert the other tet's hex
-  // when that one keeps a projected centre, so repeat until none is inverted (each pass moves
-  // nodes for good; with all of them back every split hex is positive).
-  std::set<int> moved;
-  for (std::size_t before = 1; moved.size() != before;) {
-    before = moved.size();
-    for (std::size_t c = first; c < mesh.hexes.size(); ++c) {
-      if (!hex_is_inverted(hex_points(mesh, c))) continue;
-      for (int v : mesh.hexes[c]) {
-        const auto it = flat_of.find(v);
-        if (it == flat_of.end() || !moved.insert(v).second) continue;
-        Vec3 mean = Vec3::Zero();
-        for (int corner : it->second) mean += mesh.points[corner];
-        mesh.points[v] = mean / static_cast<double>(it->second.size());
-      }
-    }
-  }
-  return moved.size();
-}
-
 // Removes the points no hex uses and renumbers the hexes' nodes to match.
 void drop_unused_points(HexMesh& mesh) {
   const std::vector<char> used = points_in_hexes(mesh);
@@ -142,13 +112,10 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
     const std::size_t first_core = r.mesh.hexes.size();
     r.core = fill_void(r.mesh, layers.inner, name);
     r.region.resize(r.mesh.hexes.size(), 0);
-    // With no layers the core meets the surface front, whose mids and centres were projected onto
-    // the curved input. Where the curve is tight relative to h that can invert a split hex; those
-    // nodes go back to their triangle's edge midpoint or centroid, where the split of a positive
-    // tet is always positive (the optimiser then slides them towards the input as far as validity
-    // allows).
+    // Split hexes the projected surface nodes inverted or flattened get them back on their
+    // triangles (the optimiser then slides them towards the input as far as validity allows).
     if (r.hexes_per_layer.empty())
-      if (const std::size_t flattened = flatten_front_nodes_of_inverted_hexes(r.mesh, layers.inner, first_core))
+      if (const std::size_t flattened = flatten_front_nodes_of_poor_hexes(r.mesh, layers.inner, first_core))
         r.warnings.push_back(fmt::format("{}: {} surface nodes left on the remeshed triangles instead of the "
                                          "input (curvature tight for size {:.4g})", name, flattened, r.size));
     if (r.mesh.hexes.size() > options.max_hexes)

@@ -2,6 +2,8 @@
 #include "mesher/void_fill.h"
 
 #include "mesher/core/error.h"
+#include "mesher/core/quality.h"
+#include "mesher/self_check.h"
 
 #include <fmt/format.h>
 #include <tetgen.h>
@@ -239,6 +241,33 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
     }
   }
   return out;
+}
+
+std::size_t flatten_front_nodes_of_poor_hexes(HexMesh& mesh, const front::Front& front, std::size_t first) {
+  std::map<int, std::vector<int>> flat_of;  // front mid or centre node → the corners it is the mean of
+  for (std::size_t t = 0; t < front.corners.size(); ++t) {
+    const auto& k = front.corners[t];
+    for (int e = 0; e < 3; ++e) flat_of[front.mids[t][e]] = {k[e], k[(e + 1) % 3]};
+    flat_of[front.centres[t]] = {k[0], k[1], k[2]};
+  }
+  // A mid node is in the splits of two tets: putting it back can invert the other tet's hex
+  // when that one keeps a projected centre, so repeat until none is left (each pass moves
+  // nodes for good; with all of them back every split hex is positive).
+  std::set<int> moved;
+  for (std::size_t before = 1; moved.size() != before;) {
+    before = moved.size();
+    for (std::size_t c = first; c < mesh.hexes.size(); ++c) {
+      if (!(hex_scaled_jacobian(hex_points(mesh, c)) < kMinCornerScaledJacobian)) continue;
+      for (int v : mesh.hexes[c]) {
+        const auto it = flat_of.find(v);
+        if (it == flat_of.end() || !moved.insert(v).second) continue;
+        Vec3 mean = Vec3::Zero();
+        for (int corner : it->second) mean += mesh.points[corner];
+        mesh.points[v] = mean / static_cast<double>(it->second.size());
+      }
+    }
+  }
+  return moved.size();
 }
 
 }  // namespace plaster::mesher

@@ -46,4 +46,13 @@ inline constexpr double kFlatDihedral = 160.0;
 std::vector<char> tets_flat_on_front(const std::vector<std::array<int, 4>>& tets, const std::vector<Vec3>& points,
                                      const front::Front& front);
 
+/// With no layers the core meets the surface front, whose mid and centre nodes lie on the curved
+/// input. Where the curve is tight for h that can invert a split hex, or flatten one (a corner
+/// below the self-check's kMinCornerScaledJacobian: projected mids and centres lined up in one
+/// plane of the input with their corner, as on OpenCASCADE's propeller at h 6, scaled Jacobian
+/// 1e-16). Puts the front's mid and centre nodes of every such hex among mesh.hexes[first, end)
+/// back at their edge midpoint or centroid, where the split of a positive tet is positive,
+/// repeating until none is left; returns how many nodes moved.
+std::size_t flatten_front_nodes_of_poor_hexes(HexMesh& mesh, const front::Front& front, std::size_t first);
+
 }  // namespace plaster::mesher

@@ -1,5 +1,12 @@
-// Void fill: which tets lie flat on a boundary front and are left out of the split.
+// Void fill: which tets lie flat on a boundary front and are left out of the split; split hexes
+// that surface nodes inverted or flattened.
 #include "mesher/void_fill.h"
+
+#include "front/prepare_surface.h"
+#include "io/surface_io.h"
+#include "mesher/core/quality.h"
+#include "mesher/self_check.h"
+#include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 
@@ -57,4 +64,66 @@ TEST(VoidFill, ARidgeThatIsAFeatureOrBentFarIsKept) {
   // rise 0.5: the top triangles bend by 39°, a 141° dihedral, below kFlatDihedral.
   const RidgedBox bent = ridged_box(0.5, false);
   EXPECT_EQ(mesher::tets_flat_on_front(bent.tets, bent.points, bent.front), std::vector<char>(6, 0));
+}
+
+namespace {
+double min_scaled_jacobian(const HexMesh& mesh, const std::vector<int>& hexes) {
+  double sj = 1;
+  for (int c : hexes) sj = std::min(sj, hex_scaled_jacobian(hex_points(mesh, c)));
+  return sj;
+}
+}  // namespace
+
+TEST(VoidFill, SplitHexesThatSurfaceNodesFlattenGetThemBackOnTheirTriangles) {
+  // The core of a cube (no layers); one front centre node is then moved off its face, by a
+  // bisected distance, until the split hexes around it are flat (positive, scaled Jacobian below
+  // the self-check's 0.01) or merely poor (0.05): only the first are repaired.
+  front::SurfaceOptions o;
+  o.remesh = false;
+  const front::PreparedSurface surface =
+      front::prepare_surface(io::read_surface(test::source("models/cube.stl")), o, "cube");
+  HexMesh core;
+  const front::Front f = front::make_front(surface, core.points);
+  mesher::fill_void(core, f, "cube");
+  const int t = 0, node = f.centres[t];
+  const Vec3 &a = core.points[f.corners[t][0]], &b = core.points[f.corners[t][1]], &c = core.points[f.corners[t][2]];
+  const Vec3 centroid = (a + b + c) / 3.0, normal = (b - a).cross(c - a).normalized();
+  std::vector<int> around;
+  for (std::size_t h = 0; h < core.hexes.size(); ++h)
+    if (std::find(core.hexes[h].begin(), core.hexes[h].end(), node) != core.hexes[h].end())
+      around.push_back(static_cast<int>(h));
+  ASSERT_FALSE(around.empty());
+  ASSERT_GT(min_scaled_jacobian(core, around), 0.05);
+  // The offset along ±normal at which the hexes around the node have scaled Jacobian `target`.
+  const auto moved_to = [&](double target) {
+    HexMesh m = core;
+    const double edge = (b - a).norm();
+    for (double side : {-1.0, 1.0}) {
+      double lo = 0, hi = edge;
+      const auto sj_at = [&](double d) {
+        m.points[node] = centroid + side * d * normal;
+        return min_scaled_jacobian(m, around);
+      };
+      while (sj_at(hi) > 0 && hi < 100 * edge) hi *= 2;
+      if (sj_at(hi) > 0) continue;
+      for (int i = 0; i < 200 && std::abs(sj_at(0.5 * (lo + hi)) - target) > 0.2 * target; ++i)
+        (sj_at(0.5 * (lo + hi)) > target ? lo : hi) = 0.5 * (lo + hi);
+      sj_at(0.5 * (lo + hi));
+      return m;
+    }
+    ADD_FAILURE() << "moving the centre never inverted a hex";
+    return m;
+  };
+  HexMesh flat = moved_to(0.5 * mesher::kMinCornerScaledJacobian);
+  const double flat_sj = min_scaled_jacobian(flat, around);
+  ASSERT_GT(flat_sj, 0.0);
+  ASSERT_LT(flat_sj, mesher::kMinCornerScaledJacobian);
+  EXPECT_GE(mesher::flatten_front_nodes_of_poor_hexes(flat, f, 0), 1u);
+  EXPECT_LT((flat.points[node] - centroid).norm(), 1e-12);
+  EXPECT_GE(min_scaled_jacobian(flat, around), 0.05);
+
+  HexMesh poor = moved_to(0.05);
+  const Vec3 kept = poor.points[node];
+  EXPECT_EQ(mesher::flatten_front_nodes_of_poor_hexes(poor, f, 0), 0u);
+  EXPECT_EQ(poor.points[node], kept);
 }
