@@ -201,12 +201,13 @@ std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
   return dropped;
 }
 
-// Splits every edge longer than twice `length` into pieces of about `length` and triangulates the
-// faces around it again (CGAL's constrained Delaunay triangulation of each face in its plane);
-// the split pieces of a feature edge stay marked. The geometry is unchanged. CAD exports are
-// full of long, thin triangles (a cylinder's side as one strip), and the remesher splits a long
-// edge by fanning each piece to the opposite corner: a rod of length 200 h got corners of
-// valence 400, and every collapse next to one walks its whole ring (27 s for 12k triangles).
+// Splits every edge longer than 8 × `length` into even pieces of about `length` and triangulates
+// the faces around it again (CGAL's constrained Delaunay triangulation of each face in its
+// plane); the pieces of a feature edge stay marked. The geometry is unchanged. CAD exports are
+// full of long, thin triangles (a cylinder's side as strips of two), and the remesher splits a
+// long edge by fanning each piece to the opposite corner: a shaft 400 h long got corners of
+// valence ~400, and every collapse next to one walks its whole ring (31 s for 12k triangles).
+// Shorter edges are left to the remesher, whose fans of a few edges cost nothing.
 void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double length) {
   std::vector<CEdge> long_edges;
   for (CEdge e : m.edges())
