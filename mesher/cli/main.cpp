@@ -43,10 +43,7 @@ int main(int argc, char** argv) {
   } catch (const plaster::InputError& e) {
     fmt::print(stderr, "plaster: error: {}\n", e.what());
     return 2;
-  } catch (const plaster::MeshingFailure& e) {
-    fmt::print(stderr, "plaster: error: {}\n", e.what());
-    return 1;
-  } catch (const plaster::OutputError& e) {
+  } catch (const plaster::Failure& e) {
     fmt::print(stderr, "plaster: error: {}\n", e.what());
     return 1;
   } catch (const std::exception& e) {

@@ -12,10 +12,14 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// The input is fine but no valid mesh came out at this h. The CLI exits with code 1 and the
-/// reason; `plaster mesh` without --size retries at a smaller h first.
-struct MeshingFailure : std::runtime_error {
+/// The input is fine but the work could not be done: the CLI exits with code 1 and the reason.
+struct Failure : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+/// No valid mesh came out at this h; `plaster mesh` without --size retries at a smaller h first.
+struct MeshingFailure : Failure {
+  using Failure::Failure;
 };
 
 /// h is too coarse for a detail of the input (a thin wall the remeshed surface crosses, a curve
@@ -31,9 +35,9 @@ struct SelfCheckFailed : MeshingFailure {
 };
 
 /// An output could not be written after the work (disk full, the directory gone): nothing is left
-/// at the target (see io::write_atomically). The CLI exits with code 1 and the reason.
-struct OutputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+/// at the target (see io::write_atomically).
+struct OutputError : Failure {
+  using Failure::Failure;
 };
 
 }  // namespace plaster
