@@ -209,23 +209,27 @@ std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
 // valence ~400, and every collapse next to one walks its whole ring (31 s for 12k triangles).
 // Shorter edges are left to the remesher, whose fans of a few edges cost nothing.
 void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double length) {
-  std::vector<CEdge> long_edges;
-  for (CEdge e : m.edges())
-    if (PMP::edge_length(e, m) > 8.0 * length) long_edges.push_back(e);
-  if (long_edges.empty()) return;
-  for (CEdge e : long_edges) {
-    const auto h = m.halfedge(e);
-    const Point a = m.point(m.source(h)), b = m.point(m.target(h));
-    const int pieces = static_cast<int>(std::ceil(std::sqrt(CGAL::squared_distance(a, b)) / length));
-    for (int k = 1; k < pieces; ++k) {
-      // g runs from the previous point to the new vertex; h keeps the rest, up to b.
-      const auto g = CGAL::Euler::split_edge(h, m);
-      m.point(m.target(g)) = a + (b - a) * (static_cast<double>(k) / pieces);
-      feature[m.edge(g)] = feature[e];
+  // The triangulation of a large face split on its sides has long chords across it: those are
+  // split in the next round, until none is left (a 100 h cube of 12 triangles: 4 rounds).
+  for (int round = 0; round < 16; ++round) {
+    std::vector<CEdge> long_edges;
+    for (CEdge e : m.edges())
+      if (PMP::edge_length(e, m) > 8.0 * length) long_edges.push_back(e);
+    if (long_edges.empty()) return;
+    for (CEdge e : long_edges) {
+      const auto h = m.halfedge(e);
+      const Point a = m.point(m.source(h)), b = m.point(m.target(h));
+      const int pieces = static_cast<int>(std::ceil(std::sqrt(CGAL::squared_distance(a, b)) / length));
+      for (int k = 1; k < pieces; ++k) {
+        // g runs from the previous point to the new vertex; h keeps the rest, up to b.
+        const auto g = CGAL::Euler::split_edge(h, m);
+        m.point(m.target(g)) = a + (b - a) * (static_cast<double>(k) / pieces);
+        feature[m.edge(g)] = feature[e];
+      }
     }
+    if (!PMP::triangulate_faces(m))
+      throw std::runtime_error("surface preparation: a face with split long edges could not be triangulated");
   }
-  if (!PMP::triangulate_faces(m))
-    throw std::runtime_error("surface preparation: a face with split long edges could not be triangulated");
 }
 
 // Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
