@@ -36,7 +36,9 @@ void write_atomically(const std::filesystem::path& target,
 
 void write_stream_atomically(const std::filesystem::path& target, const std::function<void(std::ostream& out)>& write) {
   write_atomically(target, [&](const std::filesystem::path& tmp) {
-    const auto failed = [&] { return OutputError(fmt::format("cannot write {}: {}", target.string(), std::strerror(errno))); };
+    const auto failed = [&] {
+      return OutputError(fmt::format("cannot write {}: {}", target.string(), errno ? std::strerror(errno) : "write failed"));
+    };
     errno = 0;
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw failed();
