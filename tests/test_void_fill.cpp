@@ -106,9 +106,12 @@ TEST(VoidFill, SplitHexesThatSurfaceNodesFlattenGetThemBackOnTheirTriangles) {
       };
       while (sj_at(hi) > 0 && hi < 100 * edge) hi *= 2;
       if (sj_at(hi) > 0) continue;
-      for (int i = 0; i < 200 && std::abs(sj_at(0.5 * (lo + hi)) - target) > 0.2 * target; ++i)
-        (sj_at(0.5 * (lo + hi)) > target ? lo : hi) = 0.5 * (lo + hi);
-      sj_at(0.5 * (lo + hi));
+      // Bisection; m is left at the last midpoint tried.
+      for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi), sj = sj_at(mid);
+        if (std::abs(sj - target) <= 0.2 * target) break;
+        (sj > target ? lo : hi) = mid;
+      }
       return m;
     }
     ADD_FAILURE() << "moving the centre never inverted a hex";

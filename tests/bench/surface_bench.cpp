@@ -35,24 +35,28 @@ int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / fmt::format("plaster-surface-bench-{}", getpid());
   fs::create_directories(dir);
-  // Input: the model as it is with --size, else remeshed (untimed) to about `triangles`
-  // triangles, area-equivalent size.
+  // Input: the model as it is with --size; else remeshed (untimed) to about `triangles`
+  // triangles, area-equivalent size, and timed at 1.5 × that edge length (a typical coarsening).
   const SurfaceMesh model_mesh = io::read_surface(model);
-  double area = 0;
-  for (auto f : model_mesh.faces()) {  // fan-triangulated polygon area
-    std::vector<OpenMesh::Vec3d> p;
-    for (auto v : model_mesh.fv_range(f)) p.push_back(model_mesh.point(v));
-    for (std::size_t k = 1; k + 1 < p.size(); ++k) area += 0.5 * OpenMesh::cross(p[k] - p[0], p[k + 1] - p[0]).norm();
+  SurfaceMesh input = model_mesh;
+  if (!(size > 0)) {
+    double area = 0;
+    for (auto f : model_mesh.faces()) {  // fan-triangulated polygon area
+      std::vector<OpenMesh::Vec3d> p;
+      for (auto v : model_mesh.fv_range(f)) p.push_back(model_mesh.point(v));
+      for (std::size_t k = 1; k + 1 < p.size(); ++k) area += 0.5 * OpenMesh::cross(p[k] - p[0], p[k + 1] - p[0]).norm();
+    }
+    front::SurfaceOptions dense;
+    dense.size = std::sqrt(area / (triangles * std::sqrt(3.0) / 4));
+    input = front::prepare_surface(model_mesh, dense, model).mesh;
+    size = 1.5 * dense.size;
   }
-  front::SurfaceOptions dense;
-  dense.size = std::sqrt(area / (triangles * std::sqrt(3.0) / 4));
-  const SurfaceMesh input = size > 0 ? model_mesh : front::prepare_surface(model_mesh, dense, model).mesh;
   const fs::path input_path = dir / "input.stl";
   io::write_surface(input_path, input);
 
-  // plaster: read + prepare at 1.5 × the input's edge length (a typical coarsening remesh).
+  // plaster: read + prepare.
   front::SurfaceOptions o;
-  o.size = size > 0 ? size : 1.5 * dense.size;
+  o.size = size;
   auto start = std::chrono::steady_clock::now();
   const SurfaceMesh read = io::read_surface(input_path);
   const double read_seconds = seconds_since(start);
