@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -166,23 +167,48 @@ double volume_error(const MeshResult& r) {
   return r.input_volume != 0 ? (r.check.volume - r.input_volume) / r.input_volume : 0.0;
 }
 
+namespace {
+// How far a mesh at the default size is from the accuracy a user who did not choose h can
+// expect (issue 6's goals): |volume error| ≤ 1%, boundary ≤ 0.5% of the diagonal from the input.
+struct Accuracy {
+  double volume = 0, distance = 0;  ///< |volume error|; boundary distance / diagonal
+};
+Accuracy accuracy(const MeshResult& r) {
+  return {std::abs(volume_error(r)), r.bounding_diagonal > 0 ? r.boundary_distance / r.bounding_diagonal : 0.0};
+}
+constexpr Accuracy kAccuracyLimit{0.01, 0.005};
+constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside the limits
+
+// The size where an error modelled as c·h^p would be `aim`, from `error` at `size`; p fitted to
+// the previous try's error when there is one (within 1–4), else `exponent`.
+double size_for_error(double size, double error, double aim, double exponent,
+                      const std::optional<std::pair<double, double>>& previous) {
+  const double p = previous && previous->second > error
+                       ? std::clamp(std::log(previous->second / error) / std::log(previous->first / size), 1.0, 4.0)
+                       : exponent;
+  return size * std::pow(aim / error, 1.0 / p);
+}
+}  // namespace
+
 MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
                         const Progress& progress) {
   if (options.surface.size > 0) return mesh_at_size(input, options, options.surface.size, name, progress);
   // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
-  // fails its check, which in practice happens where h is coarse for a detail, or misses the
-  // input's volume by more than 1%), a smaller one, up to three times within --max-hexes — a user
-  // who did not choose h expects a mesh, not advice. After a failure the next size is 0.7 of the
-  // last; after a volume error it is the size where the error, modelled as c·h^p, would be 0.8%
-  // (within 0.3–0.7 of the last): p from the last two errors when there are two, else 2.5 (chords
+  // fails its check, which in practice happens where h is coarse for a detail), or the mesh is
+  // less accurate than kAccuracyLimit, a smaller one, up to three times within --max-hexes — a
+  // user who did not choose h expects a mesh that follows the part, not advice. After a failure
+  // the next size is 0.7 of the last; after an inaccurate mesh it is the size where each error
+  // over its limit, modelled as c·h^p, would be at its aim (the smaller of the two; within 0.3–0.7
+  // of the last): p from the last two errors when there are two, else 2.5 for the volume (chords
   // across curves lose volume as h² and more while h is near the part's thickness: a CAD-style
-  // shaft went 7.0, 2.7, 1.1% at h 0.7, 0.49, 0.34, so three tries of 0.7 ended off). A mesh that
-  // passed its check but keeps missing the volume is returned from the last try, with the warning.
+  // shaft went 7.0, 2.7, 1.1% at h 0.7, 0.49, 0.34, so three tries of 0.7 ended off) and 2 for the
+  // distance (a chord's sagitta). A mesh that passed its check but stays inaccurate is returned
+  // from the last try, with a warning.
   const double first = front::default_size(input);
   std::string first_reason;
   std::optional<MeshResult> valid;  // the latest mesh that passed its check
   double size = first;
-  std::optional<std::pair<double, double>> last_error;  // (size, |volume error|) of the last mesh off
+  std::optional<std::pair<double, double>> last_volume, last_distance;  // (size, error) of the last inaccurate mesh
   for (int attempt = 0; attempt <= 3; ++attempt) {
     if (attempt > 0 && estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
     std::string reason;
@@ -193,13 +219,22 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
         progress(fmt::format("{:<8} (retry at h {:.4g})", stage, size), fraction);
       };
       valid = mesh_at_size(input, options, size, name, attempt > 0 && progress ? retry_progress : progress);
-      const double error = std::abs(volume_error(*valid));
-      if (!(error > 0.01)) break;
-      reason = fmt::format("{}: the mesh's volume is {:+.2g}% off the input's", name, 100 * volume_error(*valid));
-      const double p = last_error ? std::clamp(std::log(last_error->second / error) / std::log(last_error->first / size), 1.5, 4.0)
-                                  : 2.5;
-      next = size * std::clamp(std::pow(0.008 / error, 1.0 / p), 0.3, 0.7);
-      last_error = {size, error};
+      const Accuracy a = accuracy(*valid);
+      const bool volume_off = a.volume > kAccuracyLimit.volume, distance_off = a.distance > kAccuracyLimit.distance;
+      if (!volume_off && !distance_off) break;
+      next = size;
+      if (volume_off) {
+        reason = fmt::format("{}: the mesh's volume is {:+.2g}% off the input's", name, 100 * volume_error(*valid));
+        next = std::min(next, size_for_error(size, a.volume, kAccuracyAim.volume, 2.5, last_volume));
+      }
+      if (distance_off) {
+        if (!volume_off)
+          reason = fmt::format("{}: the mesh boundary is {:.2g}% of the diagonal from the input", name, 100 * a.distance);
+        next = std::min(next, size_for_error(size, a.distance, kAccuracyAim.distance, 2.0, last_distance));
+      }
+      next = size * std::clamp(next / size, 0.3, 0.7);
+      last_volume = {size, a.volume};
+      last_distance = {size, a.distance};
     } catch (const MeshingFailure& e) {
       if (!valid && attempt == 3)
         throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
@@ -215,9 +250,13 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     valid->warnings.insert(valid->warnings.begin(),
                            fmt::format("{}: meshed at size {:.4g}: the default size {:.4g} was too coarse ({})", name,
                                        valid->size, first, first_reason));
-  if (std::abs(volume_error(*valid)) > 0.01)
+  const Accuracy a = accuracy(*valid);
+  if (a.volume > kAccuracyLimit.volume)
     valid->warnings.push_back(fmt::format("{}: the mesh's volume is {:+.2g}% off the input's; a smaller --size "
                                           "follows its curves closer", name, 100 * volume_error(*valid)));
+  if (a.distance > kAccuracyLimit.distance)
+    valid->warnings.push_back(fmt::format("{}: the mesh boundary is {:.2g}% of the diagonal from the input; a "
+                                          "smaller --size follows its curves closer", name, 100 * a.distance));
   return std::move(*valid);
 }
 

@@ -56,9 +56,9 @@ double volume_error(const MeshResult& r);
 /// (the remeshed surface self-intersects, or the mesh boundary is farther than max(0.5% of the
 /// diagonal, 0.3 h) from the input), SelfCheckFailed, or TetGen's refusal — and
 /// std::runtime_error for internal errors; a mesh that fails the self-check is never returned. Without a
-/// size (options.surface.size = 0) a too coarse default (a failure above, or a volume more than
-/// 1% off the input's) is retried at 0.7× up to three times, with a warning saying which size
-/// was used.
+/// size (options.surface.size = 0) a too coarse default (a failure above, a volume more than 1%
+/// off the input's, or a boundary more than 0.5% of the diagonal from it) is retried smaller up to
+/// three times, with a warning saying which size was used.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.
 using Progress = std::function<void(const std::string& stage, double fraction)>;

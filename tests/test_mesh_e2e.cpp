@@ -6,6 +6,10 @@
 #include "tests/support/run_command.h"
 #include "tests/support/vtk_reference.h"
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -29,6 +33,7 @@ struct Independent {
   std::size_t hexes = 0, non_positive = 0, overshared_faces = 0, boundary_faces = 0,
               open_boundary_edges = 0;
   double min_sj = 1, mean_sj = 0, volume = 0;
+  std::vector<std::array<Vec3, 4>> boundary;  // the boundary quads' corners
 };
 
 Independent check_file(const std::string& path) {
@@ -64,6 +69,7 @@ Independent check_file(const std::string& path) {
     const auto p = [&](int i) { return m.points[q[i]]; };
     const auto tri = [&](int a, int b, int c) { return p(a).dot(p(b).cross(p(c))) / 6.0; };
     r.volume += 0.5 * (tri(0, 1, 2) + tri(0, 2, 3) + tri(0, 1, 3) + tri(1, 2, 3));
+    r.boundary.push_back({p(0), p(1), p(2), p(3)});
     for (int i = 0; i < 4; ++i) ++edges[{std::min(q[i], q[(i + 1) % 4]), std::max(q[i], q[(i + 1) % 4])}];
   }
   for (const auto& [e, count] : edges) r.open_boundary_edges += count != 2;
@@ -75,6 +81,54 @@ void expect_valid(const Independent& ind) {
   EXPECT_EQ(ind.non_positive, 0u);
   EXPECT_EQ(ind.overshared_faces, 0u);
   EXPECT_EQ(ind.open_boundary_edges, 0u);
+}
+
+// Two-sided distance between a re-read mesh's boundary and the input, with CGAL's AABB tree
+// rather than plaster's sampler: each side sampled at its vertices, edge midpoints and face
+// centres; a bilinear quad taken as the 4 triangles through its centre.
+double boundary_distance(const Independent& ind, const SurfaceMesh& input) {
+  using K = CGAL::Simple_cartesian<double>;
+  using Triangles = std::vector<K::Triangle_3>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>>>;
+  const auto point = [](const Vec3& p) { return K::Point_3(p.x(), p.y(), p.z()); };
+  std::vector<std::vector<Vec3>> polygons;  // both sides' faces, input first
+  for (auto f : input.faces()) {
+    polygons.emplace_back();
+    for (auto v : input.fv_range(f)) polygons.back().push_back({input.point(v)[0], input.point(v)[1], input.point(v)[2]});
+  }
+  const std::size_t input_faces = polygons.size();
+  for (const auto& q : ind.boundary) polygons.push_back({q.begin(), q.end()});
+  Triangles sides[2];
+  std::vector<Vec3> samples[2];
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    const auto& p = polygons[f];
+    const int side = f < input_faces ? 0 : 1;
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& x : p) centre += x / static_cast<double>(p.size());
+    samples[side].push_back(centre);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3 &a = p[i], &b = p[(i + 1) % p.size()];
+      samples[side].push_back(a);
+      samples[side].push_back(0.5 * (a + b));
+      sides[side].emplace_back(point(a), point(b), point(centre));
+    }
+  }
+  double distance = 0;
+  for (int side = 0; side < 2; ++side) {
+    Tree tree(sides[1 - side].begin(), sides[1 - side].end());
+    tree.accelerate_distance_queries();
+    for (const Vec3& x : samples[side]) distance = std::max(distance, std::sqrt(tree.squared_distance(point(x))));
+  }
+  return distance;
+}
+
+double bounding_diagonal(const SurfaceMesh& s) {
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (auto v : s.vertices()) {
+    const Vec3 p(s.point(v)[0], s.point(v)[1], s.point(v)[2]);
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  return (hi - lo).norm();
 }
 
 double surface_volume(const SurfaceMesh& s) {
@@ -112,7 +166,8 @@ TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   EXPECT_NEAR(j["volume"].get<double>(), ind.volume, 1e-9 * std::abs(ind.volume));
   // ... and that is the input's volume.
-  const double input_volume = std::abs(surface_volume(io::read_surface(test::source(c.file))));
+  const SurfaceMesh input = io::read_surface(test::source(c.file));
+  const double input_volume = std::abs(surface_volume(input));
   EXPECT_NEAR(ind.volume, input_volume, 0.01 * input_volume);
   // Quality floor of this version (see README for the measured values).
   EXPECT_GT(ind.min_sj, 0.12);
@@ -120,6 +175,7 @@ TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   EXPECT_NEAR(j["min_scaled_jacobian"].get<double>(), ind.min_sj, 1e-9);
   EXPECT_TRUE(j["check"]["ok"].get<bool>());
   EXPECT_LE(j["check"]["boundary_distance_over_diagonal"].get<double>(), 0.005);
+  EXPECT_LE(boundary_distance(ind, input), 0.005 * bounding_diagonal(input));
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, MeshModels,
@@ -280,9 +336,11 @@ TEST(MeshCommand, ProgressOnATerminalOnlyAndNotWithQuiet) {
 TEST(MeshCommand, TightCurvesWithoutLayersStayValid) {
   // With no layers the core meets the surface front, whose mid and centre nodes sit on the curved
   // input; at the cone's Ø0.6 top they would invert split hexes, so they stay on the triangles.
+  // (Its default size, given: without --size the nodes left on the triangles put the boundary 1%
+  // of the diagonal off the input, and a finer size is taken.)
   const fs::path out = test::scratch("cone_no_layers.vtu");
   const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/cone.stl") +
-                                   " --layers 0 -o " + out.string());
+                                   " --layers 0 --size 0.56 -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("surface nodes left on the remeshed triangles"), std::string::npos) << r.err;
   const Independent ind = check_file(out);
@@ -355,6 +413,24 @@ TEST(MeshCommand, WithoutSizeRetriesUntilTheVolumeOfAThinShaftIsWithinOnePercent
   expect_valid(ind);
   const double prism = 0.5 * kSides * kRadius * kRadius * std::sin(2 * std::numbers::pi / kSides) * kLength;
   EXPECT_NEAR(ind.volume, prism, 0.01 * prism);
+}
+
+TEST(MeshCommand, WithoutSizeRetriesUntilTheBoundaryIsWithinHalfAPercentOfTheDiagonal) {
+  // The CAD cylinder's default size (5, from its median edge) loses 4.8% of its volume; the size
+  // that fixes the volume (2.45) still leaves the boundary 1.3% of the diagonal from the round.
+  // Without --size both of issue 6's accuracy goals must hold on the written file.
+  const std::string input = test::source("models/cad_cylinder.stl");
+  const fs::path out = test::scratch("cad_cylinder_default.vtu"), report = test::scratch("cad_cylinder_default.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + input + " -o " + out.string() +
+                                   " -q --report " + report.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_EQ(j["warnings"].dump().find("from the input;"), std::string::npos) << j["warnings"].dump();
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  const SurfaceMesh surface = io::read_surface(input);
+  EXPECT_LE(boundary_distance(ind, surface), 0.005 * bounding_diagonal(surface));
+  EXPECT_NEAR(ind.volume, std::abs(surface_volume(surface)), 0.01 * ind.volume);
 }
 
 TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
