@@ -15,7 +15,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <functional>
 #include <numeric>
+#include <optional>
 
 namespace plaster::front {
 
@@ -262,6 +264,8 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
           out.on_feature[v] = 1;
   const bool automatic = options.max_layers < 0;
   const int limit = automatic ? options.automatic_limit : options.max_layers;
+  std::optional<SurfaceProjector> on_input;
+  if (input && options.smooth_layers) on_input.emplace(*input);
 
   // A layer candidate: the mesh with the layer added, its inner front, and what is wrong with it.
   struct Candidate {
@@ -270,7 +274,8 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     std::string problem;         ///< why the layer is not acceptable, or empty
     std::size_t collisions = 0;  ///< its hexes overlapping others they share no node with
   };
-  const auto build_layer = [&](const HexMesh& before, const Front& from) {
+  const auto build_layer = [&](const HexMesh& before, const Front& from, double min_scaled_jacobian,
+                               double min_mean_scaled_jacobian) {
     Candidate c{before, {}, {}, 0};
     // The layer on its own (all points, its hexes): its new nodes are in no other hex, so
     // smoothing and judging it need not look at the older layers.
@@ -280,11 +285,17 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     // Smooth the new nodes against the fixed older ones before judging the layer: next to a
     // sharp edge the offset of a thin boundary quad is a tall, slanted hex (scaled Jacobian
     // ~0.07 on a CAD bracket) that moving its top nodes repairs (to ~0.2) — one bad spot would
-    // otherwise refuse the whole layer.
+    // otherwise refuse the whole layer. Under the first layer the surface nodes slide as the final
+    // optimiser will let them: fixed, a CAD fillet's first layer kept a corner at 0.008.
     if (options.smooth_layers) {
       std::vector<char> mobility(points.size(), kFixed);
       std::fill(mobility.begin() + static_cast<std::ptrdiff_t>(before.points.size()), mobility.end(), kFree);
-      optimise(layer, mobility);
+      std::function<Vec3(const Vec3&)> project;
+      if (before.hexes.empty() && on_input) {
+        for (std::size_t v = 0; v < out.surface_nodes; ++v) mobility[v] = out.on_feature[v] ? kFixed : kSlides;
+        project = [&](const Vec3& p) { return on_input->closest_point(p); };
+      }
+      optimise(layer, mobility, {}, project);
       // The void fill splits the front's triangles at their mids and centres, so those go back
       // to the edge midpoints and centroids of the smoothed corners.
       for (std::size_t t = 0; t < c.front.corners.size(); ++t) {
@@ -298,11 +309,12 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     c.mesh.hexes.insert(c.mesh.hexes.end(), layer.hexes.begin(), layer.hexes.end());
     if (q.inverted)
       c.problem = std::to_string(q.inverted) + " hexes of the layer would be inverted";
-    else if (q.min_scaled_jacobian < options.min_scaled_jacobian)
-      c.problem = fmt::format("a hex of the layer would have scaled Jacobian below {:g}", options.min_scaled_jacobian);
-    else if (automatic && q.mean_scaled_jacobian < options.min_mean_scaled_jacobian)
+    else if (q.min_scaled_jacobian < min_scaled_jacobian)
+      c.problem = fmt::format("a hex of the layer would have scaled Jacobian {:.3g}, below {:g}", q.min_scaled_jacobian,
+                              min_scaled_jacobian);
+    else if (automatic && q.mean_scaled_jacobian < min_mean_scaled_jacobian)
       c.problem = fmt::format("the layer's mean scaled Jacobian would be {:.3f}, below {}: no better than "
-                              "the core it would squeeze", q.mean_scaled_jacobian, options.min_mean_scaled_jacobian);
+                              "the hexes it would replace", q.mean_scaled_jacobian, min_mean_scaled_jacobian);
     const SurfaceMesh inner = front_surface(c.front, c.mesh.points), outer = front_surface(from, c.mesh.points);
     if (c.problem.empty() && count_self_intersections(inner) > 0)
       c.problem = "the fronts would collide (the new front self-intersects)";
@@ -323,7 +335,10 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
 
   std::string reason = limit > 0 ? "layer limit reached" : "no layers requested";
   for (int layer = 1; layer <= limit; ++layer) {
-    Candidate next = build_layer(out.mesh, out.inner);
+    Candidate next = layer == 1 ? build_layer(out.mesh, out.inner, options.first_min_scaled_jacobian,
+                                              options.first_min_mean_scaled_jacobian)
+                                : build_layer(out.mesh, out.inner, options.min_scaled_jacobian,
+                                              options.min_mean_scaled_jacobian);
     if (!next.problem.empty()) {
       reason = next.problem;
       out.collisions = next.collisions;

@@ -3,6 +3,7 @@
 
 #include "front/prepare_surface.h"
 #include "mesher/core/hex_mesh.h"
+#include "mesher/core/quality.h"
 
 #include <array>
 #include <string>
@@ -24,13 +25,21 @@ struct LayerOptions {
   int max_layers = -1;           ///< −1: automatic (until a stop condition), else at most this many
   int automatic_limit = 12;      ///< cap of the automatic mode
   double thickness_ratio = 0.4;  ///< layer thickness / local front edge length
-  /// A layer with a worse hex is not added (the front stops). 0.2 lets layers form along sharp
+  /// A layer with a worse hex is not added (the front stops). 0.1 lets layers form along sharp
   /// features, where they are still better than the tet-split core that would replace them.
   double min_scaled_jacobian = 0.1;
   /// Automatic mode: a layer whose mean scaled Jacobian is below this is not added. Layers
   /// degrade as a front closes in (a torus's tube shrinks); below ~0.6 a layer is no better than
   /// the tet-split core (mean ≈ 0.56) and only squeezes it.
   double min_mean_scaled_jacobian = 0.6;
+  /// The first layer replaces the tet-split hexes that would otherwise meet the surface (their
+  /// mean scaled Jacobian 0.53–0.63 on five CAD parts), not a part of the core, and its worst
+  /// corners are raised by the final optimiser, which also slides the surface nodes: it is kept
+  /// when no corner is flatter than the self-check allows (the optimiser never lowers a minimum)
+  /// and its mean is at least 0.5. A CAD fillet part (gmsh's fillet2 demo) went from no layers,
+  /// min SJ 0.208 and mean 0.576 to 4 layers, 0.292 and 0.680.
+  double first_min_scaled_jacobian = kMinCornerScaledJacobian;
+  double first_min_mean_scaled_jacobian = 0.5;
   bool smooth_layers = true;     ///< optimise each new layer's nodes (older nodes fixed) before judging it
 };
 
@@ -69,9 +78,11 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
 SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
 
 /// Advances layers while each new layer is valid: all its hexes positive with min scaled
-/// Jacobian ≥ options.min_scaled_jacobian (and, automatic mode, mean ≥ min_mean_scaled_jacobian),
-/// none overlapping an older hex it shares no node with, its front free of self-intersections
-/// and not touching the previous front.
+/// Jacobian ≥ options.min_scaled_jacobian (and, automatic mode, mean ≥ min_mean_scaled_jacobian;
+/// the first layer: the first_ thresholds), none overlapping an older hex it shares no node with,
+/// its front free of self-intersections and not touching the previous front. Each layer's new
+/// nodes are smoothed (older nodes fixed) before it is judged; for the first, with `input`, the
+/// surface nodes off feature curves slide on the input too.
 /// `input` as for make_front.
 Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
                       const SurfaceMesh* input = nullptr);

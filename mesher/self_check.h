@@ -2,6 +2,7 @@
 #pragma once
 
 #include "mesher/core/hex_mesh.h"
+#include "mesher/core/quality.h"
 
 #include <string>
 
@@ -13,11 +14,6 @@ struct SelfCheck {
   std::size_t interior_faces = 0, boundary_faces = 0;
   double volume = 0;           ///< Σ hex volumes
 };
-
-/// A corner flatter than this scaled Jacobian (angles of about half a degree) fails the check: its
-/// determinant is positive but within roundoff of zero (5e-15 was seen), and its condition number
-/// (over 100) is useless to a solver.
-constexpr double kMinCornerScaledJacobian = 0.01;
 
 /// Checks: every cell is a hexahedron with 8 distinct nodes; every corner Jacobian determinant is
 /// positive and its scaled Jacobian at least kMinCornerScaledJacobian; every face is shared by one hex (boundary) or two (interior), never more, and an

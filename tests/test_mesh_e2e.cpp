@@ -347,6 +347,28 @@ TEST(MeshCommand, TightCurvesWithoutLayersStayValid) {
   expect_valid(ind);
 }
 
+TEST(MeshCommand, TheFirstLayerFormsOnARoundedFlange) {
+  // The flange's fillets (r 0.4) are strips one long triangle wide. At h 0.75 three hexes of the
+  // first layer were inverted with the surface nodes held where the surface split put them: no
+  // layers, the tet split met the surface (min SJ 0.243, mean 0.571). Smoothed with the surface
+  // nodes sliding on the input, the layer is valid and kept.
+  const std::string input = test::source("models/flange.stl");
+  const fs::path out = test::scratch("flange_layers.vtu"), report = test::scratch("flange_layers.json");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + input + " --size 0.75 -q -o " + out.string() +
+                                   " --report " + report.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
+  EXPECT_GE(j["front"]["layers"].get<int>(), 1) << j["front"];
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_GT(ind.min_sj, 0.29);
+  EXPECT_GT(ind.mean_sj, 0.62);
+  // Like every model (MeshModels): the input's volume, and within 0.5% of the diagonal of it.
+  const SurfaceMesh surface = io::read_surface(input);
+  EXPECT_NEAR(ind.volume, std::abs(surface_volume(surface)), 0.01 * ind.volume);
+  EXPECT_LE(boundary_distance(ind, surface), 0.005 * bounding_diagonal(surface));
+}
+
 TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
   // The plate is thinner than 2h: a second layer from each side would cross the other side's.
   // The front stops, the report counts the overlapping hex pairs the BVH found in that layer, and
@@ -483,11 +505,11 @@ TEST(MeshCommand, FewerLayersThanAskedForAreAWarningWithTheReason) {
   const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/wedge.stl") +
                                    " --size 1 --layers 2 -o " + out.string() + " --report " + report.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string warning =
-      "0 of the 2 layers asked for (--layers) were added; layer 1: 36 hexes of the layer would be inverted";
-  EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
+  const std::regex warning(
+      "0 of the 2 layers asked for \\(--layers\\) were added; layer 1: [0-9]+ hexes of the layer would be inverted");
+  EXPECT_TRUE(std::regex_search(r.err, warning)) << r.err;
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
-  EXPECT_NE(j["warnings"].dump().find(warning), std::string::npos);
+  EXPECT_TRUE(std::regex_search(j["warnings"].dump(), warning)) << j["warnings"].dump();
   expect_valid(check_file(out));
   // Layers that all fit say nothing.
   const auto fits = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
@@ -502,7 +524,7 @@ TEST(MeshCommand, AShellWithoutAnyLayerIsAnErrorNotAnEmptyFile) {
   const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/wedge.stl") +
                                    " --size 1 --shell-only -q -o " + out.string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("no hex layer could be added (36 hexes of the layer would be inverted)"), std::string::npos)
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("no hex layer could be added \\([0-9]+ hexes of the layer would be inverted\\)")))
       << r.err;
   EXPECT_FALSE(fs::exists(out));
 }

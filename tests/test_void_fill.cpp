@@ -117,10 +117,10 @@ TEST(VoidFill, SplitHexesThatSurfaceNodesFlattenGetThemBackOnTheirTriangles) {
     ADD_FAILURE() << "moving the centre never inverted a hex";
     return m;
   };
-  HexMesh flat = moved_to(0.5 * mesher::kMinCornerScaledJacobian);
+  HexMesh flat = moved_to(0.5 * kMinCornerScaledJacobian);
   const double flat_sj = min_scaled_jacobian(flat, around);
   ASSERT_GT(flat_sj, 0.0);
-  ASSERT_LT(flat_sj, mesher::kMinCornerScaledJacobian);
+  ASSERT_LT(flat_sj, kMinCornerScaledJacobian);
   EXPECT_GE(mesher::flatten_front_nodes_of_poor_hexes(flat, f, 0), 1u);
   EXPECT_LT((flat.points[node] - centroid).norm(), 1e-12);
   EXPECT_GE(min_scaled_jacobian(flat, around), 0.05);

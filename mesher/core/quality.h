@@ -9,6 +9,11 @@
 
 namespace plaster {
 
+/// The flattest corner a mesh may have (the self-check refuses a flatter one): a corner flatter
+/// than this scaled Jacobian (angles of about half a degree) has a determinant positive but
+/// within roundoff of zero (5e-15 was seen), and a condition number (over 100) useless to a solver.
+inline constexpr double kMinCornerScaledJacobian = 0.01;
+
 /// Scaled Jacobian of a corner matrix A = [a b c]: det A / (|a||b||c|) ∈ [−1, 1]; 0 when an edge
 /// has zero length.
 double corner_scaled_jacobian(const Mat3& a);

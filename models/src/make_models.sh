@@ -25,5 +25,6 @@ python3 "$here/cad_cylinder.py" "$models/cad_cylinder.stl"
 gmsh -2 "$here/bracket_cad.geo" -format stl -o "$models/bracket_cad.stl" -v 1
 gmsh -2 "$here/cone.geo" -format stl -o "$models/cone.stl" -v 1
 gmsh -2 "$here/wedge.geo" -format stl -o "$models/wedge.stl" -v 1
+gmsh -2 "$here/flange.geo" -format stl -bin -o "$models/flange.stl" -v 1
 gmsh -2 "$here/cone_and_cube.geo" -format stl -o "$data/cone_and_cube.stl" -v 1
 python3 "$here/noisy_blob.py" 6 0.004 "$data/noisy_blob.stl"
