@@ -14,8 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <optional>
 

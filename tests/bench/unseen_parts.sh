@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Meshes parts nobody tuned plaster for, at their default size: the CAD demos shipped with gmsh
+# (gmsh-doc: every .geo and STEP file, tessellated by gmsh into STL) and OpenCASCADE's sample
+# STLs. Prints one line per part: exit code, then hexes, layers, min/mean scaled Jacobian, mean
+# corner κ, boundary distance / diagonal, volume error and seconds from the report (or the
+# message for a refused input). Not a test: most demos are open surfaces or assemblies of solids
+# sharing faces, which plaster refuses with exit 2, and that is the point of running them too.
+#   tests/bench/unseen_parts.sh [BUILD_DIR] [WORK_DIR]
+set -uo pipefail
+build=${1:-build}
+work=${2:-$(mktemp -d)}
+plaster=$(cd "$build" && pwd)/bin/plaster
+demos=/usr/share/doc/gmsh-doc/doc/gmsh/demos/boolean
+occ=/usr/share/opencascade/data/stl
+mkdir -p "$work"
+cd "$work" || exit 1
+# The .geo demos import the STEP files next to them, so all are copied (unzipped) here first.
+cp "$demos"/*.geo .
+for f in "$demos"/*.gz; do zcat "$f" > "$(basename "${f%.gz}")"; done
+for src in *.geo *.step *.stp; do
+  [ -e "$src" ] && timeout 120 gmsh -2 "$src" -format stl -o "${src%.*}.stl" -v 0 > /dev/null 2>&1
+done
+for f in "$occ"/*.stl; do [ -e "$f" ] && cp "$f" "occ_$(basename "$f")"; done
+printf '%-28s %4s %8s %6s %7s %7s %7s %9s %8s %7s\n' part exit hexes layers min_sj mean_sj kappa dist/diag vol_err seconds
+for stl in *.stl; do
+  name=${stl%.stl}
+  start=$(date +%s.%N)
+  timeout 900 "$plaster" mesh "$stl" -o "$name.vtu" --report "$name.json" -q 2> "$name.err"
+  code=$?
+  seconds=$(echo "$(date +%s.%N) - $start" | bc)
+  if [ $code = 0 ]; then
+    python3 - "$name" "$code" "$seconds" <<'EOF'
+import json, sys
+name, code, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
+r = json.load(open(name + '.json'))
+c = r['check']
+print(f"{name:<28} {code:>4} {r['hexes']:>8} {r['front']['layers']:>6} {r['min_scaled_jacobian']:>7.3f} "
+      f"{r['mean_scaled_jacobian']:>7.3f} {r['mean_corner_condition']:>7.3f} {c['boundary_distance_over_diagonal']:>9.4f} "
+      f"{c['volume_error']:>8.4f} {seconds:>7.1f}")
+EOF
+  else
+    printf '%-28s %4s %s\n' "$name" "$code" "$(tail -1 "$name.err" | cut -c1-150)"
+  fi
+  rm -f "$name.vtu"
+done
