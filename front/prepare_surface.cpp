@@ -24,8 +24,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
+#include <vector>
 
 namespace plaster::front {
 
@@ -201,9 +204,54 @@ std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
   return dropped;
 }
 
+// Smallest angle of the triangle (a, b, c), in radians.
+double smallest_angle(const Point& a, const Point& b, const Point& c) {
+  const auto angle = [](const Point& at, const Point& p, const Point& q) {
+    const Kernel::Vector_3 u = p - at, v = q - at;
+    return std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v);
+  };
+  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+}
+
+// Triangulates face f, a triangle with points split onto its sides, by cutting off, one at a
+// time, the ear whose smallest angle is largest (the first in the face's order on a tie), never
+// along an edge the mesh already has nor so that the rest is flat (a corner between the two ends
+// of one split side). The same face always gets the same triangles: CGAL's triangulate_faces (a
+// constrained Delaunay triangulation in the face's plane) broke the ties of these cocircular
+// points by the heap layout, so bracket_cad at h 2 gave 16180 or 16416 hexes with the output
+// path's length.
+void triangulate_by_ears(CgalMesh& m, CFace f) {
+  const auto cross = [&](CVertex a, CVertex b) {
+    return CGAL::cross_product(m.point(a) - CGAL::ORIGIN, m.point(b) - CGAL::ORIGIN);
+  };
+  while (m.degree(f) > 3) {
+    std::vector<CgalMesh::Halfedge_index> cycle;  // ear i: the corner at the target of cycle[i]
+    Kernel::Vector_3 area = CGAL::NULL_VECTOR;     // twice the face's vector area
+    for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+      cycle.push_back(h);
+      area = area + cross(m.source(h), m.target(h));
+    }
+    std::size_t best = cycle.size();
+    double best_angle = -1;
+    for (std::size_t i = 0; i < cycle.size(); ++i) {
+      const CVertex before = m.source(cycle[i]), apex = m.target(cycle[i]), after = m.target(m.next(cycle[i]));
+      if (CGAL::halfedge(before, after, m).second) continue;
+      const Kernel::Vector_3 rest = area - cross(before, apex) - cross(apex, after) - cross(after, before);
+      if (!(rest.squared_length() > 1e-18 * area.squared_length())) continue;
+      const double a = smallest_angle(m.point(before), m.point(apex), m.point(after));
+      if (a > best_angle) best_angle = a, best = i;
+    }
+    if (best == cycle.size())
+      throw std::runtime_error("surface preparation: a face with split long edges could not be triangulated");
+    // The new edge runs from the ear's first corner to its last; the rest of the face keeps prev.
+    const auto rest = m.prev(cycle[best]);
+    CGAL::Euler::split_face(rest, m.next(cycle[best]), m);
+    f = m.face(rest);
+  }
+}
+
 // Splits every edge longer than 8 × `length` into even pieces of about `length` and triangulates
-// the faces around it again (CGAL's constrained Delaunay triangulation of each face in its
-// plane); the pieces of a feature edge stay marked. The geometry is unchanged. CAD exports are
+// the faces around it again (triangulate_by_ears); the pieces of a feature edge stay marked. The geometry is unchanged. CAD exports are
 // full of long, thin triangles (a cylinder's side as strips of two), and the remesher splits a
 // long edge by fanning each piece to the opposite corner: a shaft 400 h long got corners of
 // valence ~400, and every collapse next to one walks its whole ring (31 s for 12k triangles).
@@ -227,8 +275,10 @@ void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> fe
         feature[m.edge(g)] = feature[e];
       }
     }
-    if (!PMP::triangulate_faces(m))
-      throw std::runtime_error("surface preparation: a face with split long edges could not be triangulated");
+    std::vector<CFace> split_faces;
+    for (CFace f : m.faces())
+      if (m.degree(f) > 3) split_faces.push_back(f);
+    for (CFace f : split_faces) triangulate_by_ears(m, f);
   }
 }
 

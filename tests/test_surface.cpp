@@ -16,6 +16,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <vector>
 
 using namespace plaster;
 
@@ -168,6 +169,26 @@ TEST(SurfacePreparation, CadPartKeepsItsSharpEdges) {
 }
 
 // A CAD export of a shaft: 48 sides, each one strip of two triangles 160 h long.
+TEST(SurfacePreparation, TheSameInputGivesTheSameSurfaceWhateverTheHeap) {
+  // bracket_cad's long CAD edges are cut evenly and their faces triangulated again; CGAL's
+  // constrained Delaunay triangulation broke the ties of those cocircular points by the heap
+  // layout, and four preparations in one process, each after a differently sized allocation,
+  // gave 1214, 1220, 1222 and 1220 triangles (the CLI's result changed with the output path).
+  const SurfaceMesh input = io::read_surface(test::source("models/bracket_cad.stl"));
+  front::SurfaceOptions options;
+  options.size = 2.0;
+  std::vector<std::vector<double>> points;
+  std::vector<std::vector<char>> held;  // kept, so that each preparation starts on another heap
+  for (int k = 0; k < 4; ++k) {
+    held.emplace_back(4099 * (k + 1));
+    const front::PreparedSurface s = front::prepare_surface(input, options, "bracket_cad");
+    points.emplace_back();
+    for (auto v : s.mesh.vertices())
+      for (int a = 0; a < 3; ++a) points.back().push_back(s.mesh.point(v)[a]);
+  }
+  for (int k = 1; k < 4; ++k) EXPECT_EQ(points[k], points[0]) << "preparation " << k;
+}
+
 TEST(SurfacePreparation, LongThinInputTrianglesAreRemeshedToTheSize) {
   constexpr int kSides = 48;
   constexpr double kRadius = 0.5, kLength = 40;
