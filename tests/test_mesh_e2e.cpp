@@ -141,6 +141,13 @@ double surface_volume(const SurfaceMesh& s) {
   return v;
 }
 
+// Issue 6's accuracy goals, on a re-read mesh: the input's volume within 1%, the boundary within
+// 0.5% of the diagonal of the input.
+void expect_follows_input(const Independent& ind, const SurfaceMesh& input) {
+  EXPECT_NEAR(ind.volume, std::abs(surface_volume(input)), 0.01 * ind.volume);
+  EXPECT_LE(boundary_distance(ind, input), 0.005 * bounding_diagonal(input));
+}
+
 struct Model {
   std::string file;
   double size;
@@ -363,10 +370,7 @@ TEST(MeshCommand, TheFirstLayerFormsOnARoundedFlange) {
   expect_valid(ind);
   EXPECT_GT(ind.min_sj, 0.29);
   EXPECT_GT(ind.mean_sj, 0.62);
-  // Like every model (MeshModels): the input's volume, and within 0.5% of the diagonal of it.
-  const SurfaceMesh surface = io::read_surface(input);
-  EXPECT_NEAR(ind.volume, std::abs(surface_volume(surface)), 0.01 * ind.volume);
-  EXPECT_LE(boundary_distance(ind, surface), 0.005 * bounding_diagonal(surface));
+  expect_follows_input(ind, io::read_surface(input));
 }
 
 TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
@@ -450,9 +454,7 @@ TEST(MeshCommand, WithoutSizeRetriesUntilTheBoundaryIsWithinHalfAPercentOfTheDia
   EXPECT_EQ(j["warnings"].dump().find("from the input;"), std::string::npos) << j["warnings"].dump();
   const Independent ind = check_file(out);
   expect_valid(ind);
-  const SurfaceMesh surface = io::read_surface(input);
-  EXPECT_LE(boundary_distance(ind, surface), 0.005 * bounding_diagonal(surface));
-  EXPECT_NEAR(ind.volume, std::abs(surface_volume(surface)), 0.01 * ind.volume);
+  expect_follows_input(ind, io::read_surface(input));
 }
 
 TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
