@@ -345,9 +345,11 @@ TEST(MeshCommand, TightCurvesWithoutLayersStayValid) {
   // input; at the cone's Ø0.6 top they would invert split hexes, so they stay on the triangles.
   // (Its default size, given: without --size the nodes left on the triangles put the boundary 1%
   // of the diagonal off the input, and a finer size is taken.)
+  const std::string cone = test::source("models/cone.stl");
+  const double size = front::default_size(io::read_surface(cone));
   const fs::path out = test::scratch("cone_no_layers.vtu");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/cone.stl") +
-                                   " --layers 0 --size 0.56 -o " + out.string());
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + cone + fmt::format(" --layers 0 --size {:.17g} -o ", size) +
+                                   out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("surface nodes left on the remeshed triangles"), std::string::npos) << r.err;
   const Independent ind = check_file(out);
