@@ -236,8 +236,8 @@ void triangulate_by_ears(CgalMesh& m, CFace f) {
     for (std::size_t i = 0; i < cycle.size(); ++i) {
       const CVertex before = m.source(cycle[i]), apex = m.target(cycle[i]), after = m.target(m.next(cycle[i]));
       if (CGAL::halfedge(before, after, m).second) continue;
-      const Kernel::Vector_3 rest = area - cross(before, apex) - cross(apex, after) - cross(after, before);
-      if (!(rest.squared_length() > 1e-18 * area.squared_length())) continue;
+      const Kernel::Vector_3 rest_area = area - cross(before, apex) - cross(apex, after) - cross(after, before);
+      if (!(rest_area.squared_length() > 1e-18 * area.squared_length())) continue;
       const double a = smallest_angle(m.point(before), m.point(apex), m.point(after));
       if (a > best_angle) best_angle = a, best = i;
     }
@@ -251,11 +251,12 @@ void triangulate_by_ears(CgalMesh& m, CFace f) {
 }
 
 // Splits every edge longer than 8 × `length` into even pieces of about `length` and triangulates
-// the faces around it again (triangulate_by_ears); the pieces of a feature edge stay marked. The geometry is unchanged. CAD exports are
-// full of long, thin triangles (a cylinder's side as strips of two), and the remesher splits a
-// long edge by fanning each piece to the opposite corner: a shaft 400 h long got corners of
-// valence ~400, and every collapse next to one walks its whole ring (31 s for 12k triangles).
-// Shorter edges are left to the remesher, whose fans of a few edges cost nothing.
+// the faces around it again (triangulate_by_ears); the pieces of a feature edge stay marked. The
+// geometry is unchanged. CAD exports are full of long, thin triangles (a cylinder's side as
+// strips of two), and the remesher splits a long edge by fanning each piece to the opposite
+// corner: a shaft 400 h long got corners of valence ~400, and every collapse next to one walks
+// its whole ring (31 s for 12k triangles). Shorter edges are left to the remesher, whose fans of
+// a few edges cost nothing.
 void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double length) {
   // The triangulation of a large face split on its sides has long chords across it: those are
   // split in the next round, until none is left (a 100 h cube of 12 triangles: 4 rounds).
