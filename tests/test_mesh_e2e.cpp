@@ -148,6 +148,23 @@ void expect_follows_input(const Independent& ind, const SurfaceMesh& input) {
   EXPECT_LE(boundary_distance(ind, input), 0.005 * bounding_diagonal(input));
 }
 
+// `plaster mesh INPUT ARGS -o NAME.vtu --report NAME.json` in the scratch directory: the run, the
+// mesh written and its report (null when the run wrote none).
+struct MeshRun {
+  test::CommandResult run;
+  fs::path out;
+  nlohmann::json report;
+};
+MeshRun run_mesh(const std::string& input, const std::string& args, const std::string& name) {
+  MeshRun m{{}, test::scratch(name + ".vtu"), nullptr};
+  const fs::path report = test::scratch(name + ".json");
+  fs::remove(report);
+  m.run = test::run_command(test::bin("plaster") + " mesh " + input + " " + args + " -o " + m.out.string() +
+                            " --report " + report.string());
+  if (fs::exists(report)) m.report = nlohmann::json::parse(std::ifstream(report));
+  return m;
+}
+
 struct Model {
   std::string file;
   double size;
@@ -362,11 +379,8 @@ TEST(MeshCommand, TheFirstLayerFormsOnARoundedFlange) {
   // layers, the tet split met the surface (min SJ 0.243, mean 0.571). Smoothed with the surface
   // nodes sliding on the input, the layer is valid and kept.
   const std::string input = test::source("models/flange.stl");
-  const fs::path out = test::scratch("flange_layers.vtu"), report = test::scratch("flange_layers.json");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + input + " --size 0.75 -q -o " + out.string() +
-                                   " --report " + report.string());
+  const auto [r, out, j] = run_mesh(input, "--size 0.75 -q", "flange_layers");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   EXPECT_GE(j["front"]["layers"].get<int>(), 1) << j["front"];
   const Independent ind = check_file(out);
   expect_valid(ind);
@@ -379,11 +393,8 @@ TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
   // The plate is thinner than 2h: a second layer from each side would cross the other side's.
   // The front stops, the report counts the overlapping hex pairs the BVH found in that layer, and
   // the mesh written is valid and fills the plate.
-  const fs::path out = test::scratch("plate_front.vtu"), report = test::scratch("plate_front.json");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/plate.stl") +
-                                   " -o " + out.string() + " --report " + report.string() + " -q");
+  const auto [r, out, j] = run_mesh(test::source("models/plate.stl"), "-q", "plate_front");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   // The layer that would cross the other side is refused — for its inverted hexes, its front
   // or its overlapping hexes, whichever is checked first — and its overlaps are counted.
   const std::string stop = j["front"]["stop_reason"].get<std::string>();
@@ -404,11 +415,8 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   // Ø0.6 tip; without --size the mesher must find a size that works and say which.
   const std::string input = test::source("tests/data/cone_and_cube.stl");
   const double default_size = front::default_size(io::read_surface(input));
-  const fs::path out = test::scratch("cone_and_cube.vtu"), report = test::scratch("cone_and_cube.json");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + input + " -o " + out.string() +
-                                   " --report " + report.string());
+  const auto [r, out, j] = run_mesh(input, "", "cone_and_cube");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   const double size = j["size"].get<double>();
   EXPECT_LT(size, default_size);
   EXPECT_NE(r.err.find(fmt::format("meshed at size {:.4g}", size)), std::string::npos) << r.err;
@@ -431,11 +439,8 @@ TEST(MeshCommand, WithoutSizeRetriesUntilTheVolumeOfAThinShaftIsWithinOnePercent
   constexpr int kSides = 48;
   const fs::path input = test::scratch("shaft.stl");
   io::write_surface(input, test::faceted_cylinder(kRadius, kLength, kSides));
-  const fs::path out = test::scratch("shaft.vtu"), report = test::scratch("shaft.json");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + input.string() + " -o " + out.string() +
-                                   " -q --report " + report.string());
+  const auto [r, out, j] = run_mesh(input.string(), "-q", "shaft");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   EXPECT_EQ(j["warnings"].dump().find("volume is"), std::string::npos) << j["warnings"].dump();
   const Independent ind = check_file(out);
   expect_valid(ind);
@@ -448,11 +453,8 @@ TEST(MeshCommand, WithoutSizeRetriesUntilTheBoundaryIsWithinHalfAPercentOfTheDia
   // that fixes the volume (2.45) still leaves the boundary 1.3% of the diagonal from the round.
   // Without --size both of issue 6's accuracy goals must hold on the written file.
   const std::string input = test::source("models/cad_cylinder.stl");
-  const fs::path out = test::scratch("cad_cylinder_default.vtu"), report = test::scratch("cad_cylinder_default.json");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + input + " -o " + out.string() +
-                                   " -q --report " + report.string());
+  const auto [r, out, j] = run_mesh(input, "-q", "cad_cylinder_default");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   EXPECT_EQ(j["warnings"].dump().find("from the input;"), std::string::npos) << j["warnings"].dump();
   const Independent ind = check_file(out);
   expect_valid(ind);
@@ -474,11 +476,8 @@ TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
   }
   const fs::path input = test::scratch("inside_out_cube.stl");
   io::write_surface(input, inside_out);
-  const fs::path out = test::scratch("inside_out_cube.vtu"), report = test::scratch("inside_out_cube.json");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + input.string() + " -o " + out.string() +
-                                   " -q --report " + report.string());
+  const auto [r, out, j] = run_mesh(input.string(), "-q", "inside_out_cube");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   const std::string warnings = j["warnings"].dump();
   EXPECT_NE(warnings.find("inside-out"), std::string::npos) << warnings;
   EXPECT_EQ(warnings.find("volume"), std::string::npos) << warnings;
@@ -505,14 +504,11 @@ TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
 TEST(MeshCommand, FewerLayersThanAskedForAreAWarningWithTheReason) {
   // --layers 2 on the wedge, whose 15° edge inverts the first layer: the core fills the part, and
   // the user is told why the layers asked for are not there.
-  const fs::path out = test::scratch("wedge_layers.vtu"), report = test::scratch("wedge_layers.json");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/wedge.stl") +
-                                   " --size 1 --layers 2 -o " + out.string() + " --report " + report.string());
+  const auto [r, out, j] = run_mesh(test::source("models/wedge.stl"), "--size 1 --layers 2", "wedge_layers");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::regex warning(
       "0 of the 2 layers asked for \\(--layers\\) were added; layer 1: [0-9]+ hexes of the layer would be inverted");
   EXPECT_TRUE(std::regex_search(r.err, warning)) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(report));
   EXPECT_TRUE(std::regex_search(j["warnings"].dump(), warning)) << j["warnings"].dump();
   expect_valid(check_file(out));
   // Layers that all fit say nothing.
