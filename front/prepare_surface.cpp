@@ -122,9 +122,10 @@ std::vector<std::pair<std::size_t, std::size_t>> face_orders(const CgalMesh& m) 
 
 // How thick the part's walls are, seen from its surface: from each face's centre (a stride
 // sample of at most ~20k faces) along the inward normal to the next face the ray hits, with an
-// AABB tree. Returns the area-weighted 5th percentile and the area fraction thinner than `size`.
+// AABB tree. Returns the area-weighted 5th percentile and median, and the area fraction thinner
+// than `size`.
 struct WallThickness {
-  double p05 = std::numeric_limits<double>::infinity();
+  double p05 = std::numeric_limits<double>::infinity(), median = std::numeric_limits<double>::infinity();
   double fraction_below_size = 0;
 };
 WallThickness wall_thickness(const CgalMesh& m, double size) {
@@ -152,6 +153,7 @@ WallThickness wall_thickness(const CgalMesh& m, double size) {
   double below = 0;
   for (const auto& [thickness, area] : samples) {
     if (w.p05 == std::numeric_limits<double>::infinity() && below + area >= 0.05 * total) w.p05 = thickness;
+    if (w.median == std::numeric_limits<double>::infinity() && below + area >= 0.5 * total) w.median = thickness;
     if (thickness < size) w.fraction_below_size += area / total;
     below += area;
   }
@@ -422,8 +424,34 @@ double bounding_diagonal(const SurfaceMesh& mesh) {
   return (hi - lo).norm();
 }
 
+double estimated_hexes(const SurfaceMesh& input, double size) {
+  double volume = 0;  // Σ of the signed tets from the origin to each face's triangle fan
+  for (auto f : input.faces()) {
+    std::vector<OpenMesh::Vec3d> p;
+    for (auto u : input.fv_range(f)) p.push_back(input.point(u));
+    for (std::size_t k = 1; k + 1 < p.size(); ++k) volume += OpenMesh::dot(p[0], OpenMesh::cross(p[k], p[k + 1])) / 6.0;
+  }
+  return 4.0 * std::abs(volume) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
+}
+
 double default_size(const SurfaceMesh& mesh) {
-  return std::max(median_edge_length(mesh), bounding_diagonal(mesh) / 60.0);
+  const double coarse = std::max(median_edge_length(mesh), bounding_diagonal(mesh) / 60.0);
+  // A CAD export's plate or bar is a few long triangles: their median edge spans the part, and
+  // h many times the thickness gave a 100 × 100 × 1 plate mean scaled Jacobian 0.20 and 3.8%
+  // of its volume lost, a 200 × 1 × 1 bar 0.18, and failed outright on a finer tessellation of
+  // the bar. The median, not a low percentile: the faces next to an acute edge are thin too (a
+  // 15° wedge's thinnest 5% asked for 17 times its hexes, for corners no h makes better), and so
+  // are a propeller's trailing edges (its 5th percentile, 4.05, gave 571k hexes in 56 s and a
+  // minimum scaled Jacobian of 0.06). Walls are rays along the inward normal (wall_thickness),
+  // so the input is turned to bound a positive volume first; read_surface has made each
+  // component's faces agree.
+  CgalMesh m = to_cgal(mesh);
+  if (PMP::volume(m) < 0) PMP::reverse_face_orientations(m);
+  const double walls = wall_thickness(m, coarse).median;
+  if (!(walls < coarse)) return coarse;
+  // Not finer than kDefaultHexBudget hexes: a 1000 × 1000 × 1 sheet at h 1 would be 34 M.
+  const double budget = coarse * std::cbrt(estimated_hexes(mesh, coarse) / kDefaultHexBudget);
+  return std::min(coarse, std::max(walls, budget));
 }
 
 std::size_t count_self_intersections(const SurfaceMesh& triangles) {

@@ -35,8 +35,17 @@ double median_edge_length(const SurfaceMesh& mesh);
 /// The length of the diagonal of the surface's axis-aligned bounding box.
 double bounding_diagonal(const SurfaceMesh& mesh);
 
+/// Upper-end estimate of the hex count of a closed surface's mesh at size h: the enclosed volume
+/// in tets of edge h (h³/(6√2) each), 4 hexes per tet.
+double estimated_hexes(const SurfaceMesh& input, double size);
+
+/// The most hexes a default size asks for by itself (to resolve thin walls, see default_size).
+constexpr double kDefaultHexBudget = 1e6;
+
 /// The h used when none is given: the median edge length, but not below 1/60 of the bounding
-/// box's diagonal — a finely scanned surface would otherwise ask for millions of hexes.
+/// box's diagonal — a finely scanned surface would otherwise ask for millions of hexes — and not
+/// above the median (area-weighted) thickness of the part's walls, so that a plate or a bar gets
+/// hexes across it, unless that would be more than kDefaultHexBudget hexes.
 double default_size(const SurfaceMesh& mesh);
 
 /// Triangulates polygons, refuses self-intersections (exact predicates; InputError with the

@@ -17,16 +17,6 @@
 namespace plaster::mesher {
 
 namespace {
-double enclosed_volume(const SurfaceMesh& m) {
-  double v = 0;
-  for (auto f : m.faces()) {
-    std::vector<OpenMesh::Vec3d> p;
-    for (auto u : m.fv_range(f)) p.push_back(m.point(u));
-    for (std::size_t k = 1; k + 1 < p.size(); ++k) v += OpenMesh::dot(p[0], OpenMesh::cross(p[k], p[k + 1])) / 6.0;
-  }
-  return v;
-}
-
 // The boundary quads of a hex mesh as a triangle surface (each quad split along a diagonal).
 SurfaceMesh boundary_surface(const HexMesh& mesh) {
   SurfaceMesh m;
@@ -55,12 +45,6 @@ void drop_unused_points(HexMesh& mesh) {
     for (int& v : h) v = renumbered[v];
 }
 
-// Upper-end estimate of the hex count at size h: the whole volume in tets of edge h
-// (h³/(6√2) each), 4 hexes per tet.
-double estimated_hexes(const SurfaceMesh& input, double size) {
-  return 4.0 * std::abs(enclosed_volume(input)) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
-}
-
 // The whole pipeline at one size.
 MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, double size,
                         const std::string& name, const Progress& progress) {
@@ -76,7 +60,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
     }
   };
 
-  const double estimate = estimated_hexes(input, size);
+  const double estimate = front::estimated_hexes(input, size);
   if (estimate > static_cast<double>(options.max_hexes))
     throw InputError(fmt::format("{}: at size {:.4g} the mesh would have about {:.3g} hexes, more than the "
                                  "limit of {} (--max-hexes); use a larger --size",
@@ -210,7 +194,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   double size = first;
   std::optional<std::pair<double, double>> last_volume, last_distance;  // (size, error) of the last inaccurate mesh
   for (int attempt = 0; attempt <= 3; ++attempt) {
-    if (attempt > 0 && estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
+    if (attempt > 0 && front::estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
     std::string reason;
     double next = 0.7 * size;
     try {

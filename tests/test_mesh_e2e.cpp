@@ -2,7 +2,7 @@
 // independent checker (VTK's reader and Verdict, face sharing counted in this file).
 #include "front/prepare_surface.h"
 #include "io/surface_io.h"
-#include "tests/support/faceted_cylinder.h"
+#include "tests/support/cad_exports.h"
 #include "tests/support/run_command.h"
 #include "tests/support/vtk_reference.h"
 
@@ -459,6 +459,22 @@ TEST(MeshCommand, WithoutSizeRetriesUntilTheBoundaryIsWithinHalfAPercentOfTheDia
   const Independent ind = check_file(out);
   expect_valid(ind);
   expect_follows_input(ind, io::read_surface(input));
+}
+
+TEST(MeshCommand, WithoutSizeAFacetedPlateIsMeshedWithHexesAcrossItsThickness) {
+  // A 30 × 30 × 1 plate exported as 12 triangles: its median edge (30) made the default size;
+  // the retries ended at 2.7 with min scaled Jacobian 0.17 and mean 0.43, hexes spanning the
+  // plate. The default is now the plate's thickness.
+  const fs::path input = test::scratch("faceted_plate.stl");
+  io::write_surface(input, test::faceted_box(30, 30, 1));
+  const auto [r, out, j] = run_mesh(input.string(), "-q", "faceted_plate");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LE(j["size"].get<double>(), 1.0 + 1e-9);
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_GT(ind.min_sj, 0.25);
+  EXPECT_GT(ind.mean_sj, 0.55);
+  expect_follows_input(ind, io::read_surface(input.string()));
 }
 
 TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {

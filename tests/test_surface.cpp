@@ -4,7 +4,7 @@
 #include "front/quad_front.h"
 #include "io/surface_io.h"
 #include "mesher/core/error.h"
-#include "tests/support/faceted_cylinder.h"
+#include "tests/support/cad_exports.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -250,6 +250,28 @@ TEST(SurfacePreparation, DefaultSizeIsTheMedianEdgeButNotFinerThanADiagonalSixti
   ASSERT_EQ(cube.n_faces(), 6u * 2 * n * n);
   EXPECT_LT(front::median_edge_length(cube), std::sqrt(3.0) / 60);
   EXPECT_NEAR(front::default_size(cube), std::sqrt(3.0) / 60, 1e-12);
+}
+
+TEST(SurfacePreparation, DefaultSizeIsAtMostTheWallThicknessWithinAHexBudget) {
+  // Plates of 12 triangles, whose median edge spans the plate: the rays from the large faces
+  // meet the opposite face at exactly the thickness, whichever way the faces are turned.
+  const SurfaceMesh plate = test::faceted_box(40, 30, 1);
+  EXPECT_NEAR(front::default_size(plate), 1.0, 1e-9);
+  SurfaceMesh inside_out;
+  for (auto v : plate.vertices()) inside_out.add_vertex(plate.point(v));
+  for (auto f : plate.faces()) {
+    std::vector<SurfaceMesh::VertexHandle> face(plate.fv_range(f).begin(), plate.fv_range(f).end());
+    inside_out.add_face(face[0], face[2], face[1]);
+  }
+  EXPECT_NEAR(front::default_size(inside_out), 1.0, 1e-9);
+  // A cube is thicker than its median edge: that stays.
+  const SurfaceMesh cube = test::faceted_box(10, 10, 10);
+  EXPECT_EQ(front::default_size(cube), front::median_edge_length(cube));
+  // 1000 × 1000 × 1 at h 1 would be 34 M hexes: the default stops at the budget.
+  const SurfaceMesh sheet = test::faceted_box(1000, 1000, 1);
+  const double size = front::default_size(sheet);
+  EXPECT_GT(size, 1.0);
+  EXPECT_NEAR(front::estimated_hexes(sheet, size), front::kDefaultHexBudget, 1e-6 * front::kDefaultHexBudget);
 }
 
 TEST(SurfacePreparation, InsideOutSurfaceIsFlipped) {

@@ -1,4 +1,4 @@
-// Test helper: a cylinder the way CAD exports draw it, every side facet two needles.
+// Test helpers: solids the way CAD exports draw them, each flat facet as few long triangles.
 #pragma once
 
 #include "mesher/core/surface_mesh.h"
@@ -8,5 +8,8 @@ namespace plaster::test {
 /// A closed, outward-oriented cylinder on the z axis from 0 to `length`: `sides` side facets of
 /// two triangles each, spanning the whole length, and the caps as fans around their centres.
 SurfaceMesh faceted_cylinder(double radius, double length, int sides = 48);
+
+/// A closed, outward-oriented box [0, x] × [0, y] × [0, z] of 12 triangles, two per face.
+SurfaceMesh faceted_box(double x, double y, double z);
 
 }  // namespace plaster::test

@@ -1,6 +1,7 @@
-// A CAD-style faceted cylinder (see faceted_cylinder.h).
-#include "tests/support/faceted_cylinder.h"
+// CAD-style faceted solids (see cad_exports.h).
+#include "tests/support/cad_exports.h"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -22,6 +23,19 @@ SurfaceMesh faceted_cylinder(double radius, double length, int sides) {
     m.add_face(bottom[k], top[j], top[k]);
     m.add_face(bottom_centre, bottom[j], bottom[k]);
     m.add_face(top_centre, top[k], top[j]);
+  }
+  return m;
+}
+
+SurfaceMesh faceted_box(double x, double y, double z) {
+  SurfaceMesh m;
+  std::vector<SurfaceMesh::VertexHandle> v;
+  for (int k = 0; k < 8; ++k) v.push_back(m.add_vertex({k & 1 ? x : 0, k & 2 ? y : 0, k & 4 ? z : 0}));
+  // Each face's corners counter-clockwise seen from outside (bit 0 = x, 1 = y, 2 = z).
+  for (const auto& [a, b, c, d] : std::vector<std::array<int, 4>>{
+           {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
+    m.add_face(v[a], v[b], v[c]);
+    m.add_face(v[a], v[c], v[d]);
   }
   return m;
 }
