@@ -427,9 +427,12 @@ double bounding_diagonal(const SurfaceMesh& mesh) {
 double estimated_hexes(const SurfaceMesh& input, double size) {
   double volume = 0;  // Σ of the signed tets from the origin to each face's triangle fan
   for (auto f : input.faces()) {
-    std::vector<OpenMesh::Vec3d> p;
-    for (auto u : input.fv_range(f)) p.push_back(input.point(u));
-    for (std::size_t k = 1; k + 1 < p.size(); ++k) volume += OpenMesh::dot(p[0], OpenMesh::cross(p[k], p[k + 1])) / 6.0;
+    auto h = input.halfedge_handle(f);
+    const OpenMesh::Vec3d& first = input.point(input.from_vertex_handle(h));
+    for (h = input.next_halfedge_handle(h); input.to_vertex_handle(h) != input.from_vertex_handle(input.halfedge_handle(f));
+         h = input.next_halfedge_handle(h))
+      volume += OpenMesh::dot(first, OpenMesh::cross(input.point(input.from_vertex_handle(h)),
+                                                     input.point(input.to_vertex_handle(h)))) / 6.0;
   }
   return 4.0 * std::abs(volume) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
 }
@@ -447,8 +450,11 @@ double default_size(const SurfaceMesh& mesh) {
   // component's faces agree.
   CgalMesh m = to_cgal(mesh);
   if (PMP::volume(m) < 0) PMP::reverse_face_orientations(m);
+  // Walls of more than half h are left alone: that is a hex or two across them already, and a
+  // size a little smaller perturbs more than it resolves (gmsh's boolean demo, walls 0.99 h,
+  // lost its first layer at 0.6% smaller).
   const double walls = wall_thickness(m, coarse).median;
-  if (!(walls < coarse)) return coarse;
+  if (!(walls < 0.5 * coarse)) return coarse;
   // Not finer than kDefaultHexBudget hexes: a 1000 × 1000 × 1 sheet at h 1 would be 34 M.
   const double budget = coarse * std::cbrt(estimated_hexes(mesh, coarse) / kDefaultHexBudget);
   return std::min(coarse, std::max(walls, budget));
