@@ -15,13 +15,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <cmath>
 #include <fstream>
-#include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 namespace plaster::io {
@@ -149,65 +148,88 @@ std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
 // when not; returns the number of edges whose two faces disagree in orientation.
 std::size_t check_topology(const std::string& file, const std::vector<Point>& points,
                            const std::vector<Polygon>& polygons) {
-  // Undirected edge → the directed uses of it (+1: a→b with a < b, −1: the reverse).
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<int>> edges;
+  // Every directed edge use as (smaller end, larger end, +1 for a→b with a < b, −1 the reverse),
+  // sorted so the uses of one undirected edge are adjacent (a map of vectors took 6 s for a
+  // 1.2 M-triangle scan).
+  struct EdgeUse {
+    std::size_t a, b;
+    int direction;
+  };
+  std::vector<EdgeUse> uses;
   for (const Polygon& f : polygons)
     for (std::size_t k = 0; k < f.size(); ++k) {
       const std::size_t a = f[k], b = f[(k + 1) % f.size()];
-      edges[{std::min(a, b), std::max(a, b)}].push_back(a < b ? 1 : -1);
+      uses.push_back({std::min(a, b), std::max(a, b), a < b ? 1 : -1});
     }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return std::tie(x.a, x.b, x.direction) < std::tie(y.a, y.b, y.direction);
+  });
   std::size_t non_manifold = 0, boundary = 0, misoriented = 0;
-  const std::pair<std::size_t, std::size_t>* first_non_manifold = nullptr;
+  const EdgeUse* first_non_manifold = nullptr;
   std::vector<std::size_t> parent(points.size());
   std::iota(parent.begin(), parent.end(), 0);
-  std::set<std::size_t> boundary_vertices;
-  for (const auto& [edge, uses] : edges) {
-    if (uses.size() > 2) {
-      if (!non_manifold++) first_non_manifold = &edge;
-    } else if (uses.size() == 1) {
+  std::vector<std::size_t> boundary_vertices;
+  for (std::size_t i = 0, j = 0; i < uses.size(); i = j) {
+    while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
+    if (j - i > 2) {
+      if (!non_manifold++) first_non_manifold = &uses[i];
+    } else if (j - i == 1) {
       ++boundary;
-      parent[root(parent, edge.first)] = root(parent, edge.second);
-      boundary_vertices.insert(edge.first);
-      boundary_vertices.insert(edge.second);
-    } else if (uses[0] == uses[1]) {
+      parent[root(parent, uses[i].a)] = root(parent, uses[i].b);
+      boundary_vertices.push_back(uses[i].a);
+      boundary_vertices.push_back(uses[i].b);
+    } else if (uses[i].direction == uses[i + 1].direction) {
       ++misoriented;
     }
   }
   if (non_manifold)
     throw InputError(fmt::format("{}: non-manifold: {} edges shared by more than two faces "
                                  "(first between {} and {})",
-                                 file, non_manifold, at(points[first_non_manifold->first]),
-                                 at(points[first_non_manifold->second])));
+                                 file, non_manifold, at(points[first_non_manifold->a]),
+                                 at(points[first_non_manifold->b])));
   if (boundary) {
     std::set<std::size_t> loops;
     for (std::size_t v : boundary_vertices) loops.insert(root(parent, v));
-    throw InputError(fmt::format("{}: not closed: {} boundary edges in {} holes (first near {})",
-                                 file, boundary, loops.size(), at(points[*boundary_vertices.begin()])));
+    throw InputError(fmt::format("{}: not closed: {} boundary edges in {} holes (first near {})", file, boundary,
+                                 loops.size(),
+                                 at(points[*std::min_element(boundary_vertices.begin(), boundary_vertices.end())])));
   }
   // Non-manifold vertices: the faces around each vertex must form one fan, i.e. be connected
-  // through the edges they share at that vertex.
-  std::vector<std::vector<std::size_t>> faces_of(points.size());
-  for (std::size_t f = 0; f < polygons.size(); ++f)
-    for (std::size_t v : polygons[f]) faces_of[v].push_back(f);
+  // through the edges they share at that vertex. Faces by vertex in one array (offsets per vertex).
+  std::vector<std::size_t> offset(points.size() + 1, 0), faces_at;
+  for (const Polygon& f : polygons)
+    for (std::size_t v : f) ++offset[v + 1];
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  faces_at.resize(offset.back());
+  {
+    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t f = 0; f < polygons.size(); ++f)
+      for (std::size_t v : polygons[f]) faces_at[fill[v]++] = f;
+  }
   std::size_t pinched = 0, first_pinched = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> by_neighbour;  // (other end, face index at v)
+  std::vector<std::size_t> fan;
   for (std::size_t v = 0; v < points.size(); ++v) {
-    const auto& around = faces_of[v];
-    if (around.empty()) continue;
+    const std::size_t begin = offset[v], count = offset[v + 1] - begin;
+    if (count == 0) continue;
     // Each face at v contributes its two edges at v; a fan links faces sharing such an edge.
-    std::map<std::size_t, std::vector<std::size_t>> by_neighbour;  // other end → faces
-    for (std::size_t i = 0; i < around.size(); ++i) {
-      const Polygon& f = polygons[around[i]];
+    by_neighbour.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+      const Polygon& f = polygons[faces_at[begin + i]];
       const std::size_t k = std::find(f.begin(), f.end(), v) - f.begin();
-      by_neighbour[f[(k + 1) % f.size()]].push_back(i);
-      by_neighbour[f[(k + f.size() - 1) % f.size()]].push_back(i);
+      by_neighbour.emplace_back(f[(k + 1) % f.size()], i);
+      by_neighbour.emplace_back(f[(k + f.size() - 1) % f.size()], i);
     }
-    std::vector<std::size_t> fan(around.size());
+    std::sort(by_neighbour.begin(), by_neighbour.end());
+    fan.resize(count);
     std::iota(fan.begin(), fan.end(), 0);
-    for (const auto& [other, faces] : by_neighbour)
-      for (std::size_t j = 1; j < faces.size(); ++j) fan[root(fan, faces[j])] = root(fan, faces[0]);
-    std::set<std::size_t> fans;
-    for (std::size_t i = 0; i < around.size(); ++i) fans.insert(root(fan, i));
-    if (fans.size() > 1 && !pinched++) first_pinched = v;
+    std::size_t fans = count;
+    for (std::size_t j = 1; j < by_neighbour.size(); ++j)
+      if (by_neighbour[j].first == by_neighbour[j - 1].first) {
+        const std::size_t x = root(fan, by_neighbour[j].second), y = root(fan, by_neighbour[j - 1].second);
+        if (x != y) fan[x] = y, --fans;
+      }
+    if (fans > 1 && !pinched++) first_pinched = v;
   }
   if (pinched)
     throw InputError(fmt::format("{}: non-manifold: {} vertices where separate sheets touch "
@@ -249,22 +271,32 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
   // Merge exactly coincident vertices (raw STL repeats every vertex; other exports do too).
   SurfaceReadReport local;
   SurfaceReadReport& r = report ? *report : local;
-  std::map<std::array<double, 3>, std::size_t> unique;
+  // Points sorted by coordinates (ties by index), so each run of equal points starts at its first
+  // occurrence; merged vertices are numbered in order of first occurrence.
+  const auto less = [](const Point& a, const Point& b) {
+    return std::make_tuple(a.x(), a.y(), a.z()) < std::make_tuple(b.x(), b.y(), b.z());
+  };
+  std::vector<std::size_t> order(points.size()), first(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return less(points[a], points[b]); });
+  for (std::size_t k = 0; k < order.size(); ++k)
+    first[order[k]] = k > 0 && !less(points[order[k - 1]], points[order[k]]) ? first[order[k - 1]] : order[k];
   std::vector<std::size_t> new_id(points.size());
   std::vector<Point> merged;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto [it, inserted] =
-        unique.try_emplace({points[i].x(), points[i].y(), points[i].z()}, merged.size());
-    if (inserted) merged.push_back(points[i]);
-    new_id[i] = it->second;
+    if (first[i] == i) merged.push_back(points[i]);
+    new_id[i] = first[i] == i ? merged.size() - 1 : new_id[first[i]];
   }
   r.merged_vertices = points.size() - merged.size();
   // Unreferenced points are dropped too, so every vertex of the surface belongs to a face.
   std::vector<Polygon> kept;
+  std::vector<std::size_t> sorted;
   for (Polygon f : polygons) {
     for (std::size_t& v : f) v = new_id[v];
-    std::set<std::size_t> distinct(f.begin(), f.end());
-    if (distinct.size() < f.size()) {
+    sorted.assign(f.begin(), f.end());
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
       ++r.dropped_degenerate;
       continue;
     }
