@@ -427,12 +427,14 @@ double bounding_diagonal(const SurfaceMesh& mesh) {
 double estimated_hexes(const SurfaceMesh& input, double size) {
   double volume = 0;  // Σ of the signed tets from the origin to each face's triangle fan
   for (auto f : input.faces()) {
-    auto h = input.halfedge_handle(f);
-    const OpenMesh::Vec3d& first = input.point(input.from_vertex_handle(h));
-    for (h = input.next_halfedge_handle(h); input.to_vertex_handle(h) != input.from_vertex_handle(input.halfedge_handle(f));
-         h = input.next_halfedge_handle(h))
-      volume += OpenMesh::dot(first, OpenMesh::cross(input.point(input.from_vertex_handle(h)),
-                                                     input.point(input.to_vertex_handle(h)))) / 6.0;
+    OpenMesh::Vec3d first, previous;
+    int k = 0;
+    for (auto u : input.fv_range(f)) {
+      const OpenMesh::Vec3d& p = input.point(u);
+      if (k == 0) first = p;
+      else if (k >= 2) volume += OpenMesh::dot(first, OpenMesh::cross(previous, p)) / 6.0;
+      previous = p, ++k;
+    }
   }
   return 4.0 * std::abs(volume) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
 }
@@ -444,10 +446,10 @@ double default_size(const SurfaceMesh& mesh) {
   // of its volume lost, a 200 × 1 × 1 bar 0.18, and failed outright on a finer tessellation of
   // the bar. The median, not a low percentile: the faces next to an acute edge are thin too (a
   // 15° wedge's thinnest 5% asked for 17 times its hexes, for corners no h makes better), and so
-  // are a propeller's trailing edges (its 5th percentile, 4.05, gave 571k hexes in 56 s and a
-  // minimum scaled Jacobian of 0.06). Walls are rays along the inward normal (wall_thickness),
-  // so the input is turned to bound a positive volume first; read_surface has made each
-  // component's faces agree.
+  // are a propeller's trailing edges (its 5th percentile, 3.57, within the budget 4.05, gave 571k
+  // hexes in 56 s and a minimum scaled Jacobian of 0.06). Walls are rays along the inward
+  // normal (wall_thickness), so the input is turned to bound a positive volume first;
+  // read_surface has made each component's faces agree.
   CgalMesh m = to_cgal(mesh);
   if (PMP::volume(m) < 0) PMP::reverse_face_orientations(m);
   // Walls of more than half h are left alone: that is a hex or two across them already, and a

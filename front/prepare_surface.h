@@ -44,8 +44,9 @@ constexpr double kDefaultHexBudget = 1e6;
 
 /// The h used when none is given: the median edge length, but not below 1/60 of the bounding
 /// box's diagonal — a finely scanned surface would otherwise ask for millions of hexes — and not
-/// above the median (area-weighted) thickness of the part's walls, so that a plate or a bar gets
-/// hexes across it, unless that would be more than kDefaultHexBudget hexes.
+/// above the median (area-weighted) thickness of the part's walls where that is under half of
+/// it, so that a plate or a bar gets hexes across it, unless that would be more than
+/// kDefaultHexBudget hexes.
 double default_size(const SurfaceMesh& mesh);
 
 /// Triangulates polygons, refuses self-intersections (exact predicates; InputError with the
