@@ -17,14 +17,14 @@
 #include <functional>
 #include <map>
 #include <numeric>
-#include <optional>
 
 namespace plaster::front {
 
-Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points, const SurfaceMesh* input) {
+Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points, const SurfaceProjector* input) {
   const QuadFront q = split_into_quads(surface.mesh);
   points = q.points;
-  if (input) project_onto(*input, points, surface.mesh.n_vertices(), points.size());
+  if (input)
+    for (std::size_t i = surface.mesh.n_vertices(); i < points.size(); ++i) points[i] = input->closest_point(points[i]);
   Front f;
   f.corners = q.patch_corners;
   f.mids = q.patch_mids;
@@ -252,7 +252,7 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
 }
 
 Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
-                      const SurfaceMesh* input) {
+                      const SurfaceProjector* input) {
   Layers out;
   out.inner = make_front(surface, out.mesh.points, input);
   out.surface_nodes = out.mesh.points.size();
@@ -264,8 +264,6 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
           out.on_feature[v] = 1;
   const bool automatic = options.max_layers < 0;
   const int limit = automatic ? options.automatic_limit : options.max_layers;
-  std::optional<SurfaceProjector> on_input;
-  if (input && options.smooth_layers) on_input.emplace(*input);
 
   // A layer candidate: the mesh with the layer added, its inner front, and what is wrong with it.
   struct Candidate {
@@ -291,9 +289,9 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
       std::vector<char> mobility(points.size(), kFixed);
       std::fill(mobility.begin() + static_cast<std::ptrdiff_t>(before.points.size()), mobility.end(), kFree);
       std::function<Vec3(const Vec3&)> project;
-      if (before.hexes.empty() && on_input) {
+      if (before.hexes.empty() && input) {
         for (std::size_t v = 0; v < out.surface_nodes; ++v) mobility[v] = out.on_feature[v] ? kFixed : kSlides;
-        project = [&](const Vec3& p) { return on_input->closest_point(p); };
+        project = [input](const Vec3& p) { return input->closest_point(p); };
       }
       optimise(layer, mobility, {}, project);
       // The void fill splits the front's triangles at their mids and centres, so those go back

@@ -56,11 +56,12 @@ struct Layers {
 };
 
 /// Builds the front of a prepared surface: the triangle-split quads with patch structure,
-/// corner nodes numbered like the surface's vertices. With `input`, the mid and centre nodes are
-/// moved onto it (closest point), so the boundary quads follow a curved input more closely than
-/// the flat triangles they split (half the chord error, a quarter of the volume loss).
+/// corner nodes numbered like the surface's vertices. With `input` (closest points on the input
+/// surface), the mid and centre nodes are moved onto it, so the boundary quads follow a curved
+/// input more closely than the flat triangles they split (half the chord error, a quarter of the
+/// volume loss).
 Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points,
-                 const SurfaceMesh* input = nullptr);
+                 const SurfaceProjector* input = nullptr);
 
 /// Offsets every front node inward: direction from the angle-weighted normals of the front
 /// sectors around each corner (sectors separated by feature edges; with several sectors d solves
@@ -85,6 +86,6 @@ SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
 /// surface nodes off feature curves slide on the input too.
 /// `input` as for make_front.
 Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
-                      const SurfaceMesh* input = nullptr);
+                      const SurfaceProjector* input = nullptr);
 
 }  // namespace plaster::front

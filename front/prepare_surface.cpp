@@ -504,12 +504,6 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p) const {
   return {q.x(), q.y(), q.z()};
 }
 
-void project_onto(const SurfaceMesh& triangles, std::vector<Vec3>& points, std::size_t first,
-                  std::size_t last) {
-  const SurfaceProjector projector(triangles);
-  for (std::size_t i = first; i < last; ++i) points[i] = projector.closest_point(points[i]);
-}
-
 std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle) {
   CgalMesh m = to_cgal(triangles);
   auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;

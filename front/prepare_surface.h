@@ -84,9 +84,6 @@ class SurfaceProjector {
   std::unique_ptr<Tree> tree_;
 };
 
-/// Moves points[first, last) to their closest points on a triangle surface (CGAL AABB tree).
-void project_onto(const SurfaceMesh& triangles, std::vector<Vec3>& points, std::size_t first,
-                  std::size_t last);
 
 /// Edges of `mesh` whose dihedral angle exceeds `angle` degrees (1 = sharp), parallel to edges.
 std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle);

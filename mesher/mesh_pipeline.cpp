@@ -45,9 +45,21 @@ void drop_unused_points(HexMesh& mesh) {
     for (int& v : h) v = renumbered[v];
 }
 
-// The whole pipeline at one size.
-MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, double size,
-                        const std::string& name, const Progress& progress) {
+// Refuses, before any work, a size whose mesh would exceed --max-hexes.
+void refuse_over_hex_limit(const SurfaceMesh& input, const MeshOptions& options, double size,
+                           const std::string& name) {
+  const double estimate = front::estimated_hexes(input, size);
+  if (estimate > static_cast<double>(options.max_hexes))
+    throw InputError(fmt::format("{}: at size {:.4g} the mesh would have about {:.3g} hexes, more than the "
+                                 "limit of {} (--max-hexes); use a larger --size",
+                                 name, size, estimate, options.max_hexes));
+}
+
+// The whole pipeline at one size. `on_input`: closest points on `input`, for the front's mid and
+// centre nodes, the first layer's and the optimiser's sliding surface nodes (one AABB tree for
+// every stage and every size tried).
+MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector& on_input, const MeshOptions& options,
+                        double size, const std::string& name, const Progress& progress) {
   MeshResult r;
   auto clock = std::chrono::steady_clock::now();
   const auto stage = [&](const std::string& next) {
@@ -59,12 +71,6 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
       if (progress) progress(next, 0.0);
     }
   };
-
-  const double estimate = front::estimated_hexes(input, size);
-  if (estimate > static_cast<double>(options.max_hexes))
-    throw InputError(fmt::format("{}: at size {:.4g} the mesh would have about {:.3g} hexes, more than the "
-                                 "limit of {} (--max-hexes); use a larger --size",
-                                 name, size, estimate, options.max_hexes));
 
   stage("surface");
   front::SurfaceOptions surface_options = options.surface;
@@ -78,7 +84,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
   r.bounding_diagonal = front::bounding_diagonal(input);
 
   stage("layers");
-  front::Layers layers = front::plaster_layers(surface, options.layers, &input);
+  front::Layers layers = front::plaster_layers(surface, options.layers, &on_input);
   r.mesh = std::move(layers.mesh);
   r.region = layers.hex_layer;
   r.hexes_per_layer = layers.hexes_per_layer;
@@ -121,9 +127,8 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const MeshOptions& options, do
       for (std::size_t v = 0; v < layers.surface_nodes; ++v)
         if (!used[v]) mobility[v] = kFixed;
     }
-    const front::SurfaceProjector input_surface(input);
     r.optimisation = optimise(
-        r.mesh, mobility, options.optimise, [&](const Vec3& p) { return input_surface.closest_point(p); },
+        r.mesh, mobility, options.optimise, [&](const Vec3& p) { return on_input.closest_point(p); },
         [&](double f) {
           if (progress) progress("optimise", f);
         });
@@ -176,7 +181,10 @@ double size_for_error(double size, double error, double aim, double exponent,
 
 MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
                         const Progress& progress) {
-  if (options.surface.size > 0) return mesh_at_size(input, options, options.surface.size, name, progress);
+  const double first = options.surface.size > 0 ? options.surface.size : front::default_size(input);
+  refuse_over_hex_limit(input, options, first, name);
+  const front::SurfaceProjector on_input(input);
+  if (options.surface.size > 0) return mesh_at_size(input, on_input, options, first, name, progress);
   // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
   // fails its check, which in practice happens where h is coarse for a detail), or the mesh is
   // less accurate than kAccuracyLimit, a smaller one, up to three times within --max-hexes — a
@@ -188,7 +196,6 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // shaft went 7.0, 2.7, 1.1% at h 0.7, 0.49, 0.34, so three tries of 0.7 ended off) and 2 for the
   // distance (a chord's sagitta). A mesh that passed its check but stays inaccurate is returned
   // from the last try, with a warning.
-  const double first = front::default_size(input);
   std::string first_reason;
   std::optional<MeshResult> valid;  // the latest mesh that passed its check
   double size = first;
@@ -202,7 +209,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       const Progress retry_progress = [&](const std::string& stage, double fraction) {
         progress(fmt::format("{:<8} (retry at h {:.4g})", stage, size), fraction);
       };
-      valid = mesh_at_size(input, options, size, name, attempt > 0 && progress ? retry_progress : progress);
+      valid = mesh_at_size(input, on_input, options, size, name, attempt > 0 && progress ? retry_progress : progress);
       const Accuracy a = accuracy(*valid);
       const bool volume_off = a.volume > kAccuracyLimit.volume, distance_off = a.distance > kAccuracyLimit.distance;
       if (!volume_off && !distance_off) break;
