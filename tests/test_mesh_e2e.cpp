@@ -481,17 +481,9 @@ TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
   // Every face of the cube reversed: flipped and meshed at the default size, the volume compared
   // with the oriented part's (it was compared with the input's negative one: "-200% off", and
   // three needless retries, each finer).
-  SurfaceMesh cube = io::read_surface(test::source("models/cube.stl"));
-  SurfaceMesh inside_out;
-  for (auto v : cube.vertices()) inside_out.add_vertex(cube.point(v));
-  for (auto f : cube.faces()) {
-    std::vector<SurfaceMesh::VertexHandle> face;
-    for (auto v : cube.fv_range(f)) face.push_back(v);
-    std::reverse(face.begin(), face.end());
-    inside_out.add_face(face);
-  }
+  const SurfaceMesh cube = io::read_surface(test::source("models/cube.stl"));
   const fs::path input = test::scratch("inside_out_cube.stl");
-  io::write_surface(input, inside_out);
+  io::write_surface(input, test::turned_inside_out(cube));
   const auto [r, out, j] = run_mesh(input.string(), "-q", "inside_out_cube");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string warnings = j["warnings"].dump();

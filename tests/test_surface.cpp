@@ -168,7 +168,6 @@ TEST(SurfacePreparation, CadPartKeepsItsSharpEdges) {
   EXPECT_GT(output_features, 100u);
 }
 
-// A CAD export of a shaft: 48 sides, each one strip of two triangles 160 h long.
 TEST(SurfacePreparation, TheSameInputGivesTheSameSurfaceWhateverTheHeap) {
   // bracket_cad's long CAD edges are cut evenly and their faces triangulated again; CGAL's
   // constrained Delaunay triangulation broke the ties of those cocircular points by the heap
@@ -189,6 +188,7 @@ TEST(SurfacePreparation, TheSameInputGivesTheSameSurfaceWhateverTheHeap) {
   for (int k = 1; k < 4; ++k) EXPECT_EQ(points[k], points[0]) << "preparation " << k;
 }
 
+// A CAD export of a shaft: 48 sides, each one strip of two triangles 160 h long.
 TEST(SurfacePreparation, LongThinInputTrianglesAreRemeshedToTheSize) {
   constexpr int kSides = 48;
   constexpr double kRadius = 0.5, kLength = 40;
@@ -257,13 +257,7 @@ TEST(SurfacePreparation, DefaultSizeIsAtMostTheWallThicknessWithinAHexBudget) {
   // meet the opposite face at exactly the thickness, whichever way the faces are turned.
   const SurfaceMesh plate = test::faceted_box(40, 30, 1);
   EXPECT_NEAR(front::default_size(plate), 1.0, 1e-9);
-  SurfaceMesh inside_out;
-  for (auto v : plate.vertices()) inside_out.add_vertex(plate.point(v));
-  for (auto f : plate.faces()) {
-    std::vector<SurfaceMesh::VertexHandle> face(plate.fv_range(f).begin(), plate.fv_range(f).end());
-    inside_out.add_face(face[0], face[2], face[1]);
-  }
-  EXPECT_NEAR(front::default_size(inside_out), 1.0, 1e-9);
+  EXPECT_NEAR(front::default_size(test::turned_inside_out(plate)), 1.0, 1e-9);
   // A cube is thicker than its median edge: that stays.
   const SurfaceMesh cube = test::faceted_box(10, 10, 10);
   EXPECT_EQ(front::default_size(cube), front::median_edge_length(cube));

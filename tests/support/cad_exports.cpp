@@ -1,6 +1,7 @@
 // CAD-style faceted solids (see cad_exports.h).
 #include "tests/support/cad_exports.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -36,6 +37,18 @@ SurfaceMesh faceted_box(double x, double y, double z) {
            {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
     m.add_face(v[a], v[b], v[c]);
     m.add_face(v[a], v[c], v[d]);
+  }
+  return m;
+}
+
+SurfaceMesh turned_inside_out(const SurfaceMesh& surface) {
+  SurfaceMesh m;
+  for (auto v : surface.vertices()) m.add_vertex(surface.point(v));
+  std::vector<SurfaceMesh::VertexHandle> face;
+  for (auto f : surface.faces()) {
+    face.assign(surface.fv_range(f).begin(), surface.fv_range(f).end());
+    std::reverse(face.begin(), face.end());
+    m.add_face(face);
   }
   return m;
 }

@@ -12,4 +12,7 @@ SurfaceMesh faceted_cylinder(double radius, double length, int sides = 48);
 /// A closed, outward-oriented box [0, x] × [0, y] × [0, z] of 12 triangles, two per face.
 SurfaceMesh faceted_box(double x, double y, double z);
 
+/// The same surface with every face reversed (as some exporters write a part).
+SurfaceMesh turned_inside_out(const SurfaceMesh& surface);
+
 }  // namespace plaster::test
