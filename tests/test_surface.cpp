@@ -362,7 +362,7 @@ TEST(QuadFront, EveryTriangleBecomesThreeConformingQuads) {
 
 TEST(SurfaceCommand, WritesPreparedTrianglesOrQuadsAndRefusesBadInput) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("plaster-surface-test-" + std::to_string(getpid()));
+  const fs::path dir = test::scratch("surface");
   fs::create_directories(dir);
   const std::string plaster = test::bin("plaster");
   auto r = test::run_command(plaster + " surface " + test::source("models/lbracket.stl") + " -o " +

@@ -1,6 +1,7 @@
 // Test helper: run a shell command (see run_command.h).
 #include "tests/support/run_command.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -37,10 +38,20 @@ CommandResult run_command(const std::string& command) {
 std::string bin(const std::string& name) { return std::string(PLASTER_BIN_DIR) + "/" + name; }
 
 std::filesystem::path scratch(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("plaster-test-" + std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
+  // One folder per test process, removed when the process exits: ctest runs every test in its
+  // own process, and the folders (meshes of a few MB each) had piled up to gigabytes in /tmp.
+  // PLASTER_KEEP_TEST_FILES=1 keeps them for a look at a failing test's output.
+  struct Folder {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("plaster-test-" + std::to_string(getpid()));
+    ~Folder() {
+      std::error_code ignored;
+      if (!std::getenv("PLASTER_KEEP_TEST_FILES")) std::filesystem::remove_all(path, ignored);
+    }
+  };
+  static const Folder folder;
+  std::filesystem::create_directories(folder.path);
+  return folder.path / name;
 }
 
 std::size_t count_substrings(const std::string& text, const std::string& needle) {

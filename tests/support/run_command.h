@@ -17,7 +17,8 @@ CommandResult run_command(const std::string& command);
 /// The path of a built executable, e.g. bin("plaster").
 std::string bin(const std::string& name);
 
-/// A path in this test process's scratch folder (created on first use) under the temp dir.
+/// A path in this test process's scratch folder under the temp dir (created on first use, removed
+/// when the process exits unless PLASTER_KEEP_TEST_FILES is set).
 std::filesystem::path scratch(const std::string& name);
 
 /// How often `needle` occurs in `text`.
