@@ -254,14 +254,16 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
 Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
                       const SurfaceProjector* input) {
   Layers out;
-  out.inner = make_front(surface, out.mesh.points, input);
+  out.fronts.push_back(make_front(surface, out.mesh.points, input));
   out.surface_nodes = out.mesh.points.size();
   out.on_feature.assign(out.surface_nodes, 0);
-  for (std::size_t t = 0; t < out.inner.corners.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      if (out.inner.feature[t][k])
-        for (int v : {out.inner.corners[t][k], out.inner.corners[t][(k + 1) % 3], out.inner.mids[t][k]})
-          out.on_feature[v] = 1;
+  {
+    const Front& outer = out.fronts[0];
+    for (std::size_t t = 0; t < outer.corners.size(); ++t)
+      for (int k = 0; k < 3; ++k)
+        if (outer.feature[t][k])
+          for (int v : {outer.corners[t][k], outer.corners[t][(k + 1) % 3], outer.mids[t][k]}) out.on_feature[v] = 1;
+  }
   const bool automatic = options.max_layers < 0;
   const int limit = automatic ? options.automatic_limit : options.max_layers;
 
@@ -333,9 +335,9 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
 
   std::string reason = limit > 0 ? "layer limit reached" : "no layers requested";
   for (int layer = 1; layer <= limit; ++layer) {
-    Candidate next = layer == 1 ? build_layer(out.mesh, out.inner, options.first_min_scaled_jacobian,
+    Candidate next = layer == 1 ? build_layer(out.mesh, out.fronts.back(), options.first_min_scaled_jacobian,
                                               options.first_min_mean_scaled_jacobian)
-                                : build_layer(out.mesh, out.inner, options.min_scaled_jacobian,
+                                : build_layer(out.mesh, out.fronts.back(), options.min_scaled_jacobian,
                                               options.min_mean_scaled_jacobian);
     if (!next.problem.empty()) {
       reason = next.problem;
@@ -345,9 +347,31 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     out.hexes_per_layer.push_back(next.mesh.hexes.size() - out.mesh.hexes.size());
     out.hex_layer.resize(next.mesh.hexes.size(), layer);
     out.mesh = std::move(next.mesh);
-    out.inner = std::move(next.front);
+    out.fronts.push_back(std::move(next.front));
   }
   out.stop_reason = reason;
+  return out;
+}
+
+Layers first_layers(const Layers& layers, std::size_t k) {
+  Layers out = layers;
+  out.fronts.resize(k + 1);
+  out.hexes_per_layer.resize(k);
+  std::size_t hexes = 0;
+  for (std::size_t n : out.hexes_per_layer) hexes += n;
+  out.mesh.hexes.resize(hexes);
+  out.hex_layer.resize(hexes);
+  // Layer k's nodes are the newest points, and its front holds all of them.
+  int last = static_cast<int>(layers.surface_nodes) - 1;
+  const Front& inner = out.fronts.back();
+  for (std::size_t t = 0; t < inner.corners.size(); ++t)
+    for (int v : {inner.corners[t][0], inner.corners[t][1], inner.corners[t][2], inner.mids[t][0], inner.mids[t][1],
+                  inner.mids[t][2], inner.centres[t]})
+      last = std::max(last, v);
+  out.mesh.points.resize(static_cast<std::size_t>(last) + 1);
+  if (k < layers.hexes_per_layer.size())
+    out.stop_reason = fmt::format("kept {} of the {} layers (layer {}: {})", k, layers.hexes_per_layer.size(),
+                                  layers.hexes_per_layer.size() + 1, layers.stop_reason);
   return out;
 }
 

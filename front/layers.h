@@ -48,12 +48,17 @@ struct Layers {
   HexMesh mesh;                    ///< points: surface nodes first, then each layer's nodes
   std::vector<int> hex_layer;      ///< per hex: its layer, 1 = at the surface
   std::vector<std::size_t> hexes_per_layer;
-  Front inner;                     ///< the innermost front (the surface itself with no layers)
+  /// fronts[k]: the front after k layers (fronts[0]: the surface's); the last is the innermost.
+  std::vector<Front> fronts;
   std::size_t surface_nodes = 0;   ///< points [0, surface_nodes) lie on the prepared surface
   std::vector<char> on_feature;    ///< per surface node: 1 on a sharp feature curve (corner or mid)
   std::string stop_reason;         ///< why no further layer was added
   std::size_t collisions = 0;      ///< overlapping hex pairs (find_collisions) in the layer that stopped the front
 };
+
+/// The first k layers of `layers` (k ≤ its layer count): the mesh as if the front had stopped
+/// after layer k. Exact, because a layer never moves the nodes of the layers before it.
+Layers first_layers(const Layers& layers, std::size_t k);
 
 /// Builds the front of a prepared surface: the triangle-split quads with patch structure,
 /// corner nodes numbered like the surface's vertices. With `input` (closest points on the input

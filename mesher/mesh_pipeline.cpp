@@ -55,65 +55,57 @@ void refuse_over_hex_limit(const SurfaceMesh& input, const MeshOptions& options,
                                  name, size, estimate, options.max_hexes));
 }
 
-// The whole pipeline at one size. `on_input`: closest points on `input`, for the front's mid and
-// centre nodes, the first layer's and the optimiser's sliding surface nodes (one AABB tree for
-// every stage and every size tried).
-MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector& on_input, const MeshOptions& options,
-                        double size, const std::string& name, const Progress& progress) {
-  MeshResult r;
-  auto clock = std::chrono::steady_clock::now();
-  const auto stage = [&](const std::string& next) {
+// Seconds per stage, summed over a stage's runs (the core and what follows run once per layer
+// count tried).
+class StageClock {
+ public:
+  StageClock(std::vector<StageSeconds>& seconds, const Progress& progress) : seconds_(seconds), progress_(progress) {}
+  /// Ends the running stage and starts `next` (none if empty); `note` is shown after its name.
+  void start(const std::string& next, const std::string& note = "") {
     const auto now = std::chrono::steady_clock::now();
-    if (!r.seconds.empty()) r.seconds.back().seconds = std::chrono::duration<double>(now - clock).count();
-    clock = now;
-    if (!next.empty()) {
-      r.seconds.push_back({next, 0});
-      if (progress) progress(next, 0.0);
-    }
-  };
+    if (running_) running_->seconds += std::chrono::duration<double>(now - clock_).count();
+    clock_ = now;
+    running_ = nullptr;
+    if (next.empty()) return;
+    auto it = std::find_if(seconds_.begin(), seconds_.end(), [&](const StageSeconds& s) { return s.stage == next; });
+    running_ = it != seconds_.end() ? &*it : &seconds_.emplace_back(StageSeconds{next, 0});
+    if (progress_) progress_(note.empty() ? next : next + " " + note, 0.0);
+  }
 
-  stage("surface");
-  front::SurfaceOptions surface_options = options.surface;
-  surface_options.size = size;
-  const front::PreparedSurface surface = front::prepare_surface(input, surface_options, name);
-  r.warnings = surface.warnings;
-  r.size = surface.size;
-  r.surface_triangles = surface.mesh.n_faces();
-  for (char f : surface.feature_edge) r.surface_features += f;
-  r.input_volume = surface.volume;
-  r.bounding_diagonal = front::bounding_diagonal(input);
+ private:
+  std::vector<StageSeconds>& seconds_;
+  const Progress& progress_;
+  StageSeconds* running_ = nullptr;
+  std::chrono::steady_clock::time_point clock_;
+};
 
-  stage("layers");
-  front::Layers layers = front::plaster_layers(surface, options.layers, &on_input);
-  r.mesh = std::move(layers.mesh);
+// The pipeline after the front, on `layers`: the core, the optimisation and the self-check, into
+// a copy of `r` (which has the surface stage's fields). `note` goes into the progress line.
+MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const SurfaceMesh& input,
+                               const front::SurfaceProjector& on_input, const MeshOptions& options,
+                               const std::string& name, StageClock& clock, const Progress& progress,
+                               const std::string& note) {
+  r.mesh = layers.mesh;
   r.region = layers.hex_layer;
   r.hexes_per_layer = layers.hexes_per_layer;
   r.layer_stop_reason = layers.stop_reason;
   r.layer_collisions = layers.collisions;
-  if (options.layers.max_layers > static_cast<int>(r.hexes_per_layer.size()))
-    r.warnings.push_back(fmt::format("{}: {} of the {} layers asked for (--layers) were added; layer {}: {}", name,
-                                     r.hexes_per_layer.size(), options.layers.max_layers,
-                                     r.hexes_per_layer.size() + 1, r.layer_stop_reason));
-
-  if (options.shell_only && r.mesh.hexes.empty())
-    throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
-                                     "fills the whole part", name, r.layer_stop_reason));
   if (!options.shell_only) {
-    stage("core");
+    clock.start("core", note);
     const std::size_t first_core = r.mesh.hexes.size();
-    r.core = fill_void(r.mesh, layers.inner, name);
+    r.core = fill_void(r.mesh, layers.fronts.back(), name);
     r.region.resize(r.mesh.hexes.size(), 0);
     // Split hexes the projected surface nodes inverted or flattened get them back on their
     // triangles (the optimiser then slides them towards the input as far as validity allows).
     if (r.hexes_per_layer.empty())
-      if (const std::size_t flattened = flatten_front_nodes_of_poor_hexes(r.mesh, layers.inner, first_core))
+      if (const std::size_t flattened = flatten_front_nodes_of_poor_hexes(r.mesh, layers.fronts.back(), first_core))
         r.warnings.push_back(fmt::format("{}: {} surface nodes left on the remeshed triangles instead of the "
                                          "input (curvature tight for size {:.4g})", name, flattened, r.size));
     if (r.mesh.hexes.size() > options.max_hexes)
       throw InputError(fmt::format("{}: the mesh has {} hexes, more than the limit of {} (--max-hexes); "
                                    "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
 
-    stage("optimise");
+    clock.start("optimise", note);
     // Surface nodes slide on the input, feature-curve nodes stay; the rest move freely.
     std::vector<char> mobility(r.mesh.points.size(), kFree);
     for (std::size_t v = 0; v < layers.surface_nodes; ++v) mobility[v] = layers.on_feature[v] ? kFixed : kSlides;
@@ -127,15 +119,16 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
       for (std::size_t v = 0; v < layers.surface_nodes; ++v)
         if (!used[v]) mobility[v] = kFixed;
     }
+    const std::string label = note.empty() ? "optimise" : "optimise " + note;
     r.optimisation = optimise(
         r.mesh, mobility, options.optimise, [&](const Vec3& p) { return on_input.closest_point(p); },
         [&](double f) {
-          if (progress) progress("optimise", f);
+          if (progress) progress(label, f);
         });
     drop_unused_points(r.mesh);
   }
 
-  stage("check");
+  clock.start("check", note);
   r.check = check_mesh(r.mesh);
   if (!r.check.ok) throw SelfCheckFailed(fmt::format("{}: self-check failed: {}", name, r.check.reason));
   if (!options.shell_only) {
@@ -147,7 +140,69 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
                                            "size {:.4g}: try a smaller --size",
                                            name, r.boundary_distance, tolerance, r.size));
   }
-  stage("");
+  return r;
+}
+
+// The whole pipeline at one size. `on_input`: closest points on `input`, for the front's mid and
+// centre nodes, the first layer's and the optimiser's sliding surface nodes (one AABB tree for
+// every stage and every size tried).
+MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector& on_input, const MeshOptions& options,
+                        double size, const std::string& name, const Progress& progress) {
+  std::vector<StageSeconds> seconds;
+  StageClock clock(seconds, progress);
+  MeshResult base;
+
+  clock.start("surface");
+  front::SurfaceOptions surface_options = options.surface;
+  surface_options.size = size;
+  const front::PreparedSurface surface = front::prepare_surface(input, surface_options, name);
+  base.warnings = surface.warnings;
+  base.size = surface.size;
+  base.surface_triangles = surface.mesh.n_faces();
+  for (char f : surface.feature_edge) base.surface_features += f;
+  base.input_volume = surface.volume;
+  base.bounding_diagonal = front::bounding_diagonal(input);
+
+  clock.start("layers");
+  const front::Layers layers = front::plaster_layers(surface, options.layers, &on_input);
+  const std::size_t built = layers.hexes_per_layer.size();
+  if (options.layers.max_layers > static_cast<int>(built))
+    base.warnings.push_back(fmt::format("{}: {} of the {} layers asked for (--layers) were added; layer {}: {}", name,
+                                        built, options.layers.max_layers, built + 1, layers.stop_reason));
+  if (options.shell_only && built == 0)
+    throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
+                                     "fills the whole part", name, layers.stop_reason));
+
+  MeshResult r = fill_optimise_check(base, layers, input, on_input, options, name, clock, progress, "");
+  // Where the fronts came close, the core between them is a thin sheet or tube of tets whose
+  // split hexes the optimiser cannot raise to its target (a dumbbell's neck: min scaled Jacobian
+  // 0.153 with 5 layers, 0.200 with 4, 0.300 with 3; CAD fillet parts 0.292 → 0.300 with one
+  // layer fewer). So with the layer count automatic and the minimum below the target, up to two
+  // fewer layers are tried (the layers are reused; only the core and what follows run again),
+  // each kept if its minimum is higher by 0.01 or reaches the target (a layer fewer lowers the
+  // mean: 0.012 on a CAD part whose minimum rose 0.003). The first layer always stays: it is what
+  // follows the surface, and dropping it traded mean 0.057 for 0.016 of minimum on that part.
+  const double target = options.optimise.worst_target;
+  if (!options.shell_only && options.layers.max_layers < 0 && built > 1 &&
+      r.optimisation.min_scaled_jacobian_after < target) {
+    r.layer_trials.push_back({built, r.optimisation.min_scaled_jacobian_after});
+    for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && r.optimisation.min_scaled_jacobian_after < target; --k) {
+      std::optional<MeshResult> fewer;
+      try {
+        fewer = fill_optimise_check(base, front::first_layers(layers, k), input, on_input, options, name, clock,
+                                    progress, fmt::format("({} layers)", k));
+      } catch (const MeshingFailure&) {
+        break;  // keep the mesh with more layers, which passed its check
+      }
+      r.layer_trials.push_back({k, fewer->optimisation.min_scaled_jacobian_after});
+      const double gain = fewer->optimisation.min_scaled_jacobian_after - r.optimisation.min_scaled_jacobian_after;
+      if (!(gain >= 0.01 || (gain > 0 && fewer->optimisation.min_scaled_jacobian_after >= target))) break;
+      fewer->layer_trials = std::move(r.layer_trials);
+      r = std::move(*fewer);
+    }
+  }
+  clock.start("");
+  r.seconds = std::move(seconds);
   return r;
 }
 }  // namespace

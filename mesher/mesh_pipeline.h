@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace plaster::mesher {
@@ -36,6 +37,9 @@ struct MeshResult {
   std::vector<std::size_t> hexes_per_layer;
   std::string layer_stop_reason;
   std::size_t layer_collisions = 0;     ///< overlapping hex pairs in the layer that stopped the front
+  /// (layer count, min scaled Jacobian) of each mesh made with fewer layers than the front
+  /// reached, the first entry the full count; empty when none was tried (see mesh_surface)
+  std::vector<std::pair<std::size_t, double>> layer_trials;
   std::size_t surface_triangles = 0, surface_features = 0;
   double size = 0;                      ///< the h used
   VoidFill core;
@@ -58,7 +62,10 @@ double volume_error(const MeshResult& r);
 /// std::runtime_error for internal errors; a mesh that fails the self-check is never returned. Without a
 /// size (options.surface.size = 0) a too coarse default (a failure above, a volume more than 1%
 /// off the input's, or a boundary more than 0.5% of the diagonal from it) is retried smaller up to
-/// three times, with a warning saying which size was used.
+/// three times, with a warning saying which size was used. With the layer count automatic and the
+/// mesh's minimum scaled Jacobian below the optimiser's target, the mesh is also made with one
+/// and two layers fewer, not fewer than one (thin cores between close fronts), keeping one whose
+/// minimum is 0.01 higher or reaches the target.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.
 using Progress = std::function<void(const std::string& stage, double fraction)>;

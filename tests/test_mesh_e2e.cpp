@@ -389,6 +389,36 @@ TEST(MeshCommand, TheFirstLayerFormsOnARoundedFlange) {
   expect_follows_input(ind, io::read_surface(input));
 }
 
+TEST(MeshCommand, WhereTheFrontsLeaveAThinCoreFewerLayersAreKept) {
+  // The dumbbell's neck (Ø4, h 1.5): after 4 layers the front there is a thin tube, and the tets
+  // that fill it split into hexes no better than 0.16. The mesher then tries fewer layers (the
+  // same layers, only the core and what follows again) and keeps the better mesh.
+  const std::string input = test::source("models/dumbbell.stl");
+  const auto [r, out, j] = run_mesh(input, "--size 1.5 -q", "dumbbell");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json& trials = j["front"]["layer_trials"];
+  ASSERT_GE(trials.size(), 2u) << j["front"];
+  const int reached = trials[0]["layers"].get<int>(), kept = j["front"]["layers"].get<int>();
+  const double min_reached = trials[0]["min_scaled_jacobian"].get<double>();
+  EXPECT_LT(kept, reached);
+  EXPECT_GE(kept, 1);  // the first layer always stays
+  EXPECT_LT(min_reached, 0.2) << trials;
+  EXPECT_NE(j["front"]["stop_reason"].get<std::string>().find("kept"), std::string::npos) << j["front"];
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_GT(ind.min_sj, min_reached + 0.1);
+  EXPECT_EQ(static_cast<std::size_t>(kept), j["front"]["hexes_per_layer"].size());
+  expect_follows_input(ind, io::read_surface(input));
+
+  // With the layer count chosen (--layers) it stands: the mesh of all the layers, nothing retried.
+  const auto [chosen, chosen_out, chosen_j] =
+      run_mesh(input, fmt::format("--size 1.5 --layers {} -q", reached), "dumbbell_chosen");
+  ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
+  EXPECT_EQ(chosen_j["front"]["layers"].get<int>(), reached);
+  EXPECT_FALSE(chosen_j["front"].contains("layer_trials"));
+  EXPECT_NEAR(check_file(chosen_out).min_sj, min_reached, 1e-9);
+}
+
 TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
   // The plate is thinner than 2h: a second layer from each side would cross the other side's.
   // The front stops, the report counts the overlapping hex pairs the BVH found in that layer, and

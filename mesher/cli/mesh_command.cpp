@@ -51,6 +51,11 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
                 {"hexes_per_layer", r.hexes_per_layer},
                 {"stop_reason", r.layer_stop_reason},
                 {"collisions", r.layer_collisions}};
+  if (!r.layer_trials.empty()) {
+    nlohmann::json trials = nlohmann::json::array();
+    for (const auto& [layers, min_sj] : r.layer_trials) trials.push_back({{"layers", layers}, {"min_scaled_jacobian", min_sj}});
+    j["front"]["layer_trials"] = trials;
+  }
   j["regions"] = {{"layers", layer_hexes}, {"core", r.core.hexes}};
   j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches},
                {"peeled_tetrahedra", r.core.peeled}};

@@ -22,6 +22,7 @@ python3 "$here/surface_convert.py" "$tmp/sphere.vtk" "$data/sphere.ply"
 gmsh -2 "$here/cube.geo" -format stl -bin -o "$data/cube_binary.stl" -v 1
 gmsh -3 "$here/sphere_hex.geo" -format vtk -o "$models/sphere_hex.vtk" -v 1
 python3 "$here/cad_cylinder.py" "$models/cad_cylinder.stl"
+python3 "$here/dumbbell.py" "$models/dumbbell.stl"
 gmsh -2 "$here/bracket_cad.geo" -format stl -o "$models/bracket_cad.stl" -v 1
 gmsh -2 "$here/cone.geo" -format stl -o "$models/cone.stl" -v 1
 gmsh -2 "$here/wedge.geo" -format stl -o "$models/wedge.stl" -v 1
