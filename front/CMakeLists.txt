@@ -2,5 +2,6 @@ add_library(plaster_front
   prepare_surface.cpp
   quad_front.cpp
   layers.cpp
-  collisions.cpp)
+  collisions.cpp
+  feature_curves.cpp)
 target_link_libraries(plaster_front PUBLIC plaster_core PRIVATE CGAL::CGAL fmt::fmt)

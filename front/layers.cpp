@@ -290,10 +290,10 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
     if (options.smooth_layers) {
       std::vector<char> mobility(points.size(), kFixed);
       std::fill(mobility.begin() + static_cast<std::ptrdiff_t>(before.points.size()), mobility.end(), kFree);
-      std::function<Vec3(const Vec3&)> project;
+      std::function<Vec3(int, const Vec3&)> project;
       if (before.hexes.empty() && input) {
         for (std::size_t v = 0; v < out.surface_nodes; ++v) mobility[v] = out.on_feature[v] ? kFixed : kSlides;
-        project = [input](const Vec3& p) { return input->closest_point(p); };
+        project = [input](int, const Vec3& p) { return input->closest_point(p); };
       }
       optimise(layer, mobility, {}, project);
       // The void fill splits the front's triangles at their mids and centres, so those go back

@@ -1,6 +1,7 @@
 // The whole mesher (see mesh_pipeline.h).
 #include "mesher/mesh_pipeline.h"
 
+#include "front/feature_curves.h"
 #include "mesher/core/error.h"
 #include "mesher/core/hex_faces.h"
 #include "mesher/core/quality.h"
@@ -82,7 +83,8 @@ class StageClock {
 // The pipeline after the front, on `layers`: the core, the optimisation and the self-check, into
 // a copy of `r` (which has the surface stage's fields). `note` goes into the progress line.
 MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const SurfaceMesh& input,
-                               const front::SurfaceProjector& on_input, const MeshOptions& options,
+                               const front::SurfaceProjector& on_input, const front::FeatureCurves& curves,
+                               const MeshOptions& options,
                                const std::string& name, StageClock& clock, const Progress& progress,
                                const std::string& note) {
   r.mesh = layers.mesh;
@@ -106,9 +108,15 @@ MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const 
                                    "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
 
     clock.start("optimise", note);
-    // Surface nodes slide on the input, feature-curve nodes stay; the rest move freely.
+    // Surface nodes slide on the input, those on a sharp feature along the input's feature curve
+    // (within 0.05 h of it: the remesher's repair of needles moves the surface no more), except
+    // at a curve's ends, the part's corners, which stay; the rest move freely.
     std::vector<char> mobility(r.mesh.points.size(), kFree);
-    for (std::size_t v = 0; v < layers.surface_nodes; ++v) mobility[v] = layers.on_feature[v] ? kFixed : kSlides;
+    std::vector<int> curve_of(layers.surface_nodes, -1);
+    for (std::size_t v = 0; v < layers.surface_nodes; ++v) {
+      if (layers.on_feature[v]) curve_of[v] = curves.curve_at(r.mesh.points[v], 0.05 * r.size);
+      mobility[v] = layers.on_feature[v] && curve_of[v] < 0 ? kFixed : kSlides;
+    }
     if (r.core.peeled > 0) {
       // Tets left off the boundary (see fill_void): the nodes they uncovered slide on the input
       // too; the surface nodes they took along stay out of the optimiser and are dropped below.
@@ -121,7 +129,11 @@ MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const 
     }
     const std::string label = note.empty() ? "optimise" : "optimise " + note;
     r.optimisation = optimise(
-        r.mesh, mobility, options.optimise, [&](const Vec3& p) { return on_input.closest_point(p); },
+        r.mesh, mobility, options.optimise,
+        [&](int v, const Vec3& p) {
+          const int curve = static_cast<std::size_t>(v) < curve_of.size() ? curve_of[v] : -1;
+          return curve >= 0 ? curves.closest_point(curve, p) : on_input.closest_point(p);
+        },
         [&](double f) {
           if (progress) progress(label, f);
         });
@@ -145,9 +157,11 @@ MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const 
 
 // The whole pipeline at one size. `on_input`: closest points on `input`, for the front's mid and
 // centre nodes, the first layer's and the optimiser's sliding surface nodes (one AABB tree for
-// every stage and every size tried).
-MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector& on_input, const MeshOptions& options,
-                        double size, const std::string& name, const Progress& progress) {
+// every stage and every size tried); `curves`: the input's feature curves, for the optimiser's
+// nodes on them.
+MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector& on_input,
+                        const front::FeatureCurves& curves, const MeshOptions& options, double size,
+                        const std::string& name, const Progress& progress) {
   std::vector<StageSeconds> seconds;
   StageClock clock(seconds, progress);
   MeshResult base;
@@ -173,7 +187,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
     throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
                                      "fills the whole part", name, layers.stop_reason));
 
-  MeshResult r = fill_optimise_check(base, layers, input, on_input, options, name, clock, progress, "");
+  MeshResult r = fill_optimise_check(base, layers, input, on_input, curves, options, name, clock, progress, "");
   // Where the fronts came close, the core between them is a thin sheet or tube of tets whose
   // split hexes the optimiser cannot raise to its target (a dumbbell's neck: min scaled Jacobian
   // 0.153 with 5 layers, 0.200 with 4, 0.300 with 3; CAD fillet parts 0.292 → 0.300 with one
@@ -189,7 +203,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
     for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && r.optimisation.min_scaled_jacobian_after < target; --k) {
       std::optional<MeshResult> fewer;
       try {
-        fewer = fill_optimise_check(base, front::first_layers(layers, k), input, on_input, options, name, clock,
+        fewer = fill_optimise_check(base, front::first_layers(layers, k), input, on_input, curves, options, name, clock,
                                     progress, fmt::format("({} layers)", k));
       } catch (const MeshingFailure&) {
         break;  // keep the mesh with more layers, which passed its check
@@ -239,7 +253,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   const double first = options.surface.size > 0 ? options.surface.size : front::default_size(input);
   refuse_over_hex_limit(input, options, first, name);
   const front::SurfaceProjector on_input(input);
-  if (options.surface.size > 0) return mesh_at_size(input, on_input, options, first, name, progress);
+  const front::FeatureCurves curves(input, options.surface.feature_angle);
+  if (options.surface.size > 0) return mesh_at_size(input, on_input, curves, options, first, name, progress);
   // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
   // fails its check, which in practice happens where h is coarse for a detail), or the mesh is
   // less accurate than kAccuracyLimit, a smaller one, up to three times within --max-hexes — a
@@ -264,7 +279,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       const Progress retry_progress = [&](const std::string& stage, double fraction) {
         progress(fmt::format("{:<8} (retry at h {:.4g})", stage, size), fraction);
       };
-      valid = mesh_at_size(input, on_input, options, size, name, attempt > 0 && progress ? retry_progress : progress);
+      valid = mesh_at_size(input, on_input, curves, options, size, name,
+                           attempt > 0 && progress ? retry_progress : progress);
       const Accuracy a = accuracy(*valid);
       const bool volume_off = a.volume > kAccuracyLimit.volume, distance_off = a.distance > kAccuracyLimit.distance;
       if (!volume_off && !distance_off) break;

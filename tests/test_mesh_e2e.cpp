@@ -419,6 +419,40 @@ TEST(MeshCommand, WhereTheFrontsLeaveAThinCoreFewerLayersAreKept) {
   EXPECT_NEAR(check_file(chosen_out).min_sj, min_reached, 1e-9);
 }
 
+TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
+  // The optimiser slides feature nodes along the input's feature curves: on the L-bracket's
+  // straight edges every boundary node near one (within 0.05 h) must still lie on it.
+  const std::string input = test::source("models/lbracket.stl");
+  const auto [r, out, j] = run_mesh(input, "--size 2 -q", "lbracket_edges");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const SurfaceMesh surface = io::read_surface(input);
+  const std::vector<char> sharp = front::sharp_edges(surface, 40);
+  std::vector<std::pair<Vec3, Vec3>> edges;
+  for (auto e : surface.edges())
+    if (sharp[e.idx()]) {
+      const auto h = surface.halfedge_handle(e, 0);
+      const auto a = surface.point(surface.from_vertex_handle(h)), b = surface.point(surface.to_vertex_handle(h));
+      edges.push_back({Vec3(a[0], a[1], a[2]), Vec3(b[0], b[1], b[2])});
+    }
+  ASSERT_GT(edges.size(), 20u);
+  std::set<std::array<double, 3>> nodes;
+  for (const auto& quad : check_file(out).boundary)
+    for (const Vec3& p : quad) nodes.insert({p.x(), p.y(), p.z()});
+  std::size_t near_edges = 0;
+  for (const auto& n : nodes) {
+    const Vec3 p(n[0], n[1], n[2]);
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b] : edges) {
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (a + t * (b - a) - p).norm());
+    }
+    if (d > 0.1) continue;
+    ++near_edges;
+    EXPECT_LT(d, 1e-9 * bounding_diagonal(surface)) << "node (" << p.transpose() << ") off the edge";
+  }
+  EXPECT_GT(near_edges, 100u);
+}
+
 TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
   // The plate is thinner than 2h: a second layer from each side would cross the other side's.
   // The front stops, the report counts the overlapping hex pairs the BVH found in that layer, and

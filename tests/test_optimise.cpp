@@ -1,5 +1,6 @@
 // The optimiser: never lowers the minimum scaled Jacobian, improves a jittered grid, keeps fixed
-// nodes, keeps sliding nodes on their surface, and gives the same mesh on any number of threads.
+// nodes, keeps sliding nodes on their surface or curve, and gives the same mesh on any number of
+// threads.
 #include "mesher/core/optimise.h"
 #include "mesher/core/quality.h"
 #include "tests/support/random_hex.h"
@@ -63,7 +64,7 @@ TEST(Optimise, SlidingNodesStayOnTheirSurface) {
   for (std::size_t v = 0; v < m.points.size(); ++v)
     if (mobility[v] == kSlides) m.points[v] += Vec3(jitter(rng), jitter(rng), 0);
   const HexMesh before = m;
-  optimise(m, mobility, {}, [](const Vec3& p) { return Vec3(p.x(), p.y(), 0.0); });
+  optimise(m, mobility, {}, [](int, const Vec3& p) { return Vec3(p.x(), p.y(), 0.0); });
   std::size_t slid = 0;
   for (std::size_t v = 0; v < m.points.size(); ++v) {
     if (mobility[v] != kSlides) continue;
@@ -71,6 +72,37 @@ TEST(Optimise, SlidingNodesStayOnTheirSurface) {
     slid += (m.points[v] - before.points[v]).norm() > 1e-3;
   }
   EXPECT_GT(slid, 5u);
+  EXPECT_GE(summarize_quality(m).min_scaled_jacobian, summarize_quality(before).min_scaled_jacobian);
+}
+
+TEST(Optimise, NodesOnACurveSlideAlongIt) {
+  // The bottom face's interior nodes slide in z = 0; the nodes inside its edge y = z = 0 slide
+  // along that line (a feature curve), moved off their grid positions along it.
+  HexMesh m = jittered_grid();
+  std::vector<char> mobility = box_mobility(m, true);
+  std::vector<char> on_edge(m.points.size(), 0);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    const Vec3& p = m.points[v];
+    if (p.y() == 0 && p.z() == 0 && p.x() > 0 && p.x() < 6) {
+      on_edge[v] = 1;
+      mobility[v] = kSlides;
+      m.points[v].x() += jitter(rng);
+    }
+  }
+  const HexMesh before = m;
+  optimise(m, mobility, {}, [&](int v, const Vec3& p) {
+    return on_edge[v] ? Vec3(p.x(), 0.0, 0.0) : Vec3(p.x(), p.y(), 0.0);
+  });
+  std::size_t slid = 0;
+  for (std::size_t v = 0; v < m.points.size(); ++v) {
+    if (!on_edge[v]) continue;
+    EXPECT_EQ(m.points[v].y(), 0.0) << v;
+    EXPECT_EQ(m.points[v].z(), 0.0) << v;
+    slid += std::abs(m.points[v].x() - before.points[v].x()) > 1e-3;
+  }
+  EXPECT_GE(slid, 3u);  // of the 5
   EXPECT_GE(summarize_quality(m).min_scaled_jacobian, summarize_quality(before).min_scaled_jacobian);
 }
 

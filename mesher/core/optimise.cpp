@@ -83,12 +83,12 @@ Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, V
 }  // namespace
 
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options,
-                        const std::function<Vec3(const Vec3&)>& project,
+                        const std::function<Vec3(int node, const Vec3& p)>& project,
                         const std::function<void(double)>& progress) {
   const auto fixed = [&](std::size_t v) { return mobility[v] == kFixed; };
   // A trial position of node v: on the surface for sliding nodes.
   const auto place = [&](int v, const Vec3& p) {
-    mesh.points[v] = mobility[v] == kSlides && project ? project(p) : p;
+    mesh.points[v] = mobility[v] == kSlides && project ? project(v, p) : p;
   };
   OptimiseResult r;
   const QualitySummary before = summarize_quality(mesh);

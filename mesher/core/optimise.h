@@ -25,7 +25,7 @@ struct OptimiseResult {
 enum NodeMobility : char {
   kFree = 0,    ///< anywhere
   kFixed = 1,   ///< not at all
-  kSlides = 2,  ///< along a surface: every trial position is mapped by `project`
+  kSlides = 2,  ///< along a surface or curve: every trial position is mapped by `project`
 };
 
 /// Improves node positions in three phases: smart Laplacian smoothing (towards the centroid of
@@ -34,12 +34,12 @@ enum NodeMobility : char {
 /// descent of Σ κ² over the corners the node takes part in (analytic gradient, backtracking).
 /// A move is kept only if its phase's local objective improves and the minimum scaled Jacobian
 /// of the hexes around the node does not drop: the mesh's minimum scaled Jacobian can only rise,
-/// and no corner can invert (κ² is a barrier at det A → 0). Sliding nodes are put back on their
-/// surface by `project` (e.g. the closest point on the input) at every trial, so they move
-/// tangentially; `project` may be called from several threads at once. `progress(f)` is told
+/// and no corner can invert (κ² is a barrier at det A → 0). A sliding node v is put back on its
+/// surface or curve by `project(v, p)` (e.g. the closest point on the input) at every trial, so
+/// it moves tangentially; `project` may be called from several threads at once. `progress(f)` is told
 /// the fraction f of the sweeps done after each sweep.
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options = {},
-                        const std::function<Vec3(const Vec3&)>& project = {},
+                        const std::function<Vec3(int node, const Vec3& p)>& project = {},
                         const std::function<void(double)>& progress = {});
 
 }  // namespace plaster
