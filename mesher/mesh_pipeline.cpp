@@ -196,11 +196,12 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   // each kept if its minimum is higher by 0.01 or reaches the target (a layer fewer lowers the
   // mean: 0.012 on a CAD part whose minimum rose 0.003). The first layer always stays: it is what
   // follows the surface, and dropping it traded mean 0.057 for 0.016 of minimum on that part.
-  const double target = options.optimise.worst_target;
+  // The optimiser lifts corners to its target, so a minimum that reached it ends within 1e-3 of it.
+  const double reached = options.optimise.worst_target - 1e-3;
   if (!options.shell_only && options.layers.max_layers < 0 && built > 1 &&
-      r.optimisation.min_scaled_jacobian_after < target) {
+      r.optimisation.min_scaled_jacobian_after < reached) {
     r.layer_trials.push_back({built, r.optimisation.min_scaled_jacobian_after});
-    for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && r.optimisation.min_scaled_jacobian_after < target; --k) {
+    for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && r.optimisation.min_scaled_jacobian_after < reached; --k) {
       std::optional<MeshResult> fewer;
       try {
         fewer = fill_optimise_check(base, front::first_layers(layers, k), input, on_input, curves, options, name, clock,
@@ -210,7 +211,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
       }
       r.layer_trials.push_back({k, fewer->optimisation.min_scaled_jacobian_after});
       const double gain = fewer->optimisation.min_scaled_jacobian_after - r.optimisation.min_scaled_jacobian_after;
-      if (!(gain >= 0.01 || (gain > 0 && fewer->optimisation.min_scaled_jacobian_after >= target))) break;
+      if (!(gain >= 0.01 || (gain > 0 && fewer->optimisation.min_scaled_jacobian_after >= reached))) break;
       fewer->layer_trials = std::move(r.layer_trials);
       r = std::move(*fewer);
     }
