@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   const std::vector<Case> cases = {{"sphere.stl", 1.2},   {"torus.stl", 1.0},  {"cube.stl", 1.5},
                                    {"lbracket.stl", 1.5}, {"plate.stl", 1.0},  {"cad_cylinder.stl", 1.5},
                                    {"bracket_cad.stl", 2.0}, {"wedge.stl", 1.0}, {"cone.stl", 0.4},
-                                   {"flange.stl", 0.75}};
+                                   {"flange.stl", 0.75}, {"dumbbell.stl", 1.5}};
   const fs::path dir = fs::temp_directory_path() / fmt::format("plaster-mesh-bench-{}", getpid());
   fs::create_directories(dir);
   nlohmann::json results = nlohmann::json::array();
