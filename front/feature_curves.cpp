@@ -2,6 +2,7 @@
 #include "front/feature_curves.h"
 
 #include "front/prepare_surface.h"
+#include "mesher/core/optimise.h"
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -124,6 +125,22 @@ Vec3 FeatureCurves::closest_point(int curve, const Vec3& p) const {
     if (const double d = (q - p).squaredNorm(); d < best_distance) best = q, best_distance = d;
   }
   return best;
+}
+
+std::function<Vec3(int, const Vec3&)> slide_on_input(const std::vector<Vec3>& points,
+                                                     const std::vector<char>& on_feature,
+                                                     const SurfaceProjector& input, const FeatureCurves& curves,
+                                                     double size, std::vector<char>& mobility) {
+  // 0.05 h: the remesher's repair of needles moves the surface by no more.
+  std::vector<int> curve_of(on_feature.size(), -1);
+  for (std::size_t v = 0; v < on_feature.size(); ++v) {
+    if (on_feature[v]) curve_of[v] = curves.curve_at(points[v], 0.05 * size);
+    mobility[v] = on_feature[v] && curve_of[v] < 0 ? kFixed : kSlides;
+  }
+  return [curve_of = std::move(curve_of), &input, &curves](int v, const Vec3& p) {
+    const int curve = static_cast<std::size_t>(v) < curve_of.size() ? curve_of[v] : -1;
+    return curve >= 0 ? curves.closest_point(curve, p) : input.closest_point(p);
+  };
 }
 
 }  // namespace plaster::front

@@ -5,6 +5,7 @@
 #include "mesher/core/surface_mesh.h"
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -36,5 +37,17 @@ class FeatureCurves {
   std::vector<std::vector<Vec3>> ends_of_curve_;  ///< none for a closed loop
   std::unique_ptr<Tree> tree_;
 };
+
+class SurfaceProjector;
+
+/// How the optimiser moves the surface nodes [0, on_feature.size()) of `points`: a node on a
+/// sharp feature within 0.05 h of one of the input's feature curves slides along it, other
+/// feature nodes (the part's corners, where curves meet or turn) stay, the rest slide on the
+/// input. Sets those nodes' `mobility` and returns the projection of a sliding node (safe to call
+/// from several threads; it refers to `input` and `curves`).
+std::function<Vec3(int, const Vec3&)> slide_on_input(const std::vector<Vec3>& points,
+                                                     const std::vector<char>& on_feature,
+                                                     const SurfaceProjector& input, const FeatureCurves& curves,
+                                                     double size, std::vector<char>& mobility);
 
 }  // namespace plaster::front

@@ -2,6 +2,7 @@
 #include "front/layers.h"
 
 #include "front/collisions.h"
+#include "front/feature_curves.h"
 #include "front/quad_front.h"
 #include "mesher/core/hex_element.h"
 #include "mesher/core/optimise.h"
@@ -251,8 +252,8 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
   return inner;
 }
 
-Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
-                      const SurfaceProjector* input) {
+Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options, const SurfaceProjector* input,
+                      const FeatureCurves* curves) {
   Layers out;
   out.fronts.push_back(make_front(surface, out.mesh.points, input));
   out.surface_nodes = out.mesh.points.size();
@@ -291,10 +292,8 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
       std::vector<char> mobility(points.size(), kFixed);
       std::fill(mobility.begin() + static_cast<std::ptrdiff_t>(before.points.size()), mobility.end(), kFree);
       std::function<Vec3(int, const Vec3&)> project;
-      if (before.hexes.empty() && input) {
-        for (std::size_t v = 0; v < out.surface_nodes; ++v) mobility[v] = out.on_feature[v] ? kFixed : kSlides;
-        project = [input](int, const Vec3& p) { return input->closest_point(p); };
-      }
+      if (before.hexes.empty() && input && curves)
+        project = slide_on_input(points, out.on_feature, *input, *curves, surface.size, mobility);
       optimise(layer, mobility, {}, project);
       // The void fill splits the front's triangles at their mids and centres, so those go back
       // to the edge midpoints and centroids of the smoothed corners.

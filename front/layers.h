@@ -11,6 +11,8 @@
 
 namespace plaster::front {
 
+class FeatureCurves;
+
 /// The front between layers: triangle patches over node ids of the growing mesh. Each patch has
 /// 3 corner nodes, the mid node of each edge k→k+1 and a centre node; its 3 quads are
 /// (corner k, mid k, centre, mid k−1). The front is a closed, outward-oriented 2-manifold.
@@ -87,10 +89,10 @@ SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
 /// Jacobian ≥ options.min_scaled_jacobian (and, automatic mode, mean ≥ min_mean_scaled_jacobian;
 /// the first layer: the first_ thresholds), none overlapping an older hex it shares no node with,
 /// its front free of self-intersections and not touching the previous front. Each layer's new
-/// nodes are smoothed (older nodes fixed) before it is judged; for the first, with `input`, the
-/// surface nodes off feature curves slide on the input too.
-/// `input` as for make_front.
+/// nodes are smoothed (older nodes fixed) before it is judged; for the first, with `input` and
+/// `curves` (the input's feature curves), the surface nodes slide too, as the final optimiser
+/// moves them (see slide_on_input). `input` as for make_front.
 Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options,
-                      const SurfaceProjector* input = nullptr);
+                      const SurfaceProjector* input = nullptr, const FeatureCurves* curves = nullptr);
 
 }  // namespace plaster::front

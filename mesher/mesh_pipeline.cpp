@@ -84,9 +84,8 @@ class StageClock {
 // a copy of `r` (which has the surface stage's fields). `note` goes into the progress line.
 MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const SurfaceMesh& input,
                                const front::SurfaceProjector& on_input, const front::FeatureCurves& curves,
-                               const MeshOptions& options,
-                               const std::string& name, StageClock& clock, const Progress& progress,
-                               const std::string& note) {
+                               const MeshOptions& options, const std::string& name, StageClock& clock,
+                               const Progress& progress, const std::string& note) {
   r.mesh = layers.mesh;
   r.region = layers.hex_layer;
   r.hexes_per_layer = layers.hexes_per_layer;
@@ -108,15 +107,10 @@ MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const 
                                    "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
 
     clock.start("optimise", note);
-    // Surface nodes slide on the input, those on a sharp feature along the input's feature curve
-    // (within 0.05 h of it: the remesher's repair of needles moves the surface no more), except
-    // at a curve's ends, the part's corners, which stay; the rest move freely.
+    // Surface nodes slide on the input or along its feature curves, corners stay (see
+    // slide_on_input); the rest move freely.
     std::vector<char> mobility(r.mesh.points.size(), kFree);
-    std::vector<int> curve_of(layers.surface_nodes, -1);
-    for (std::size_t v = 0; v < layers.surface_nodes; ++v) {
-      if (layers.on_feature[v]) curve_of[v] = curves.curve_at(r.mesh.points[v], 0.05 * r.size);
-      mobility[v] = layers.on_feature[v] && curve_of[v] < 0 ? kFixed : kSlides;
-    }
+    const auto project = front::slide_on_input(r.mesh.points, layers.on_feature, on_input, curves, r.size, mobility);
     if (r.core.peeled > 0) {
       // Tets left off the boundary (see fill_void): the nodes they uncovered slide on the input
       // too; the surface nodes they took along stay out of the optimiser and are dropped below.
@@ -129,11 +123,7 @@ MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const 
     }
     const std::string label = note.empty() ? "optimise" : "optimise " + note;
     r.optimisation = optimise(
-        r.mesh, mobility, options.optimise,
-        [&](int v, const Vec3& p) {
-          const int curve = static_cast<std::size_t>(v) < curve_of.size() ? curve_of[v] : -1;
-          return curve >= 0 ? curves.closest_point(curve, p) : on_input.closest_point(p);
-        },
+        r.mesh, mobility, options.optimise, project,
         [&](double f) {
           if (progress) progress(label, f);
         });
@@ -178,7 +168,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   base.bounding_diagonal = front::bounding_diagonal(input);
 
   clock.start("layers");
-  const front::Layers layers = front::plaster_layers(surface, options.layers, &on_input);
+  const front::Layers layers = front::plaster_layers(surface, options.layers, &on_input, &curves);
   const std::size_t built = layers.hexes_per_layer.size();
   if (options.layers.max_layers > static_cast<int>(built))
     base.warnings.push_back(fmt::format("{}: {} of the {} layers asked for (--layers) were added; layer {}: {}", name,
