@@ -99,7 +99,8 @@ Action add_mesh_command(CLI::App& app) {
   add_surface_options(*sub, o->mesh.surface);
   sub->add_option("--layers", o->mesh.layers.max_layers,
                   "number of hex layers (default: automatic, until the fronts would collide, a layer "
-                  "would be poor, or no room is left for the core)")
+                  "would be poor, or no room is left for the core; one or two fewer where the core "
+                  "left between close fronts is poor)")
       ->check(CLI::Range(0, 100));
   sub->add_flag("--shell-only", o->mesh.shell_only, "write only the layers (no core)");
   sub->add_option("--max-hexes", o->mesh.max_hexes,

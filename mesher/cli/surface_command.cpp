@@ -32,7 +32,8 @@ void write_polygon_surface(const std::string& path, const SurfaceMesh& mesh) {
 void add_surface_options(CLI::App& sub, front::SurfaceOptions& options) {
   sub.add_option("--size", options.size,
                  "target edge length h (default: the median input edge, but at least 1/60 of the "
-                 "bounding-box diagonal)")
+                 "bounding-box diagonal, and at most the median wall thickness of a thin part; "
+                 "plaster mesh retries a default too coarse for the part smaller)")
       ->check(positive_number());
   sub.add_option("--feature-angle", options.feature_angle,
                  "dihedral angle in degrees above which an edge is kept as a sharp feature (default 40)")
