@@ -62,7 +62,9 @@ class StageClock {
  public:
   StageClock(std::vector<StageSeconds>& seconds, const Progress& progress) : seconds_(seconds), progress_(progress) {}
   /// Ends the running stage and starts `next` (none if empty); `note` is shown after its name.
+  /// Starting the stage that is running goes on with it.
   void start(const std::string& next, const std::string& note = "") {
+    if (running_ && running_->stage == next) return;
     const auto now = std::chrono::steady_clock::now();
     if (running_) running_->seconds += std::chrono::duration<double>(now - clock_).count();
     clock_ = now;
@@ -80,57 +82,96 @@ class StageClock {
   std::chrono::steady_clock::time_point clock_;
 };
 
-// The pipeline after the front, on `layers`: the core, the optimisation and the self-check, into
-// a copy of `r` (which has the surface stage's fields). `note` goes into the progress line.
-MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const SurfaceMesh& input,
-                               const front::SurfaceProjector& on_input, const front::FeatureCurves& curves,
-                               const MeshOptions& options, const std::string& name, StageClock& clock,
-                               const Progress& progress, const std::string& note) {
+// How the optimiser may move the nodes of r.mesh: surface nodes slide on the input or along its
+// feature curves, corners stay (see slide_on_input); the rest move freely.
+struct Freedom {
+  std::vector<char> mobility;
+  std::function<Vec3(int, const Vec3&)> project;
+};
+Freedom optimiser_freedom(const MeshResult& r, const front::Layers& layers, const front::SurfaceProjector& on_input,
+                          const front::FeatureCurves& curves) {
+  Freedom f{std::vector<char>(r.mesh.points.size(), kFree), {}};
+  f.project = front::slide_on_input(r.mesh.points, layers.on_feature, on_input, curves, r.size, f.mobility);
+  if (r.core.peeled > 0) {
+    // Tets left off the boundary (see fill_void): the nodes they uncovered slide on the input
+    // too; the surface nodes they took along stay out of the optimiser and are dropped later.
+    for (const FaceUse& face : boundary_faces(r.mesh))
+      for (int v : face.key)
+        if (static_cast<std::size_t>(v) >= layers.surface_nodes) f.mobility[v] = kSlides;
+    const std::vector<char> used = points_in_hexes(r.mesh);
+    for (std::size_t v = 0; v < layers.surface_nodes; ++v)
+      if (!used[v]) f.mobility[v] = kFixed;
+  }
+  return f;
+}
+
+// The optimiser's sweeps before its last phase, as a share of all of them (for the progress line).
+double share_before_descent(const OptimiseOptions& o) {
+  const int all = o.smoothing_sweeps + o.worst_sweeps + o.condition_sweeps;
+  return all > 0 ? static_cast<double>(o.smoothing_sweeps + o.worst_sweeps) / all : 0.0;
+}
+
+// The pipeline after the front, up to what decides between layer counts: on `layers`, into a
+// copy of `r` (which has the surface stage's fields), the core and the optimiser's first two
+// phases (smoothing, raising the worst corners) — its last phase never lowers the minimum
+// scaled Jacobian they leave. `note` goes into the progress line.
+MeshResult fill_and_raise(MeshResult r, const front::Layers& layers, const front::SurfaceProjector& on_input,
+                          const front::FeatureCurves& curves, const MeshOptions& options, const std::string& name,
+                          StageClock& clock, const Progress& progress, const std::string& note) {
   r.mesh = layers.mesh;
   r.region = layers.hex_layer;
   r.hexes_per_layer = layers.hexes_per_layer;
   r.layer_stop_reason = layers.stop_reason;
   r.layer_collisions = layers.collisions;
-  if (!options.shell_only) {
-    clock.start("core", note);
-    const std::size_t first_core = r.mesh.hexes.size();
-    r.core = fill_void(r.mesh, layers.fronts.back(), name);
-    r.region.resize(r.mesh.hexes.size(), 0);
-    // Split hexes the projected surface nodes inverted or flattened get them back on their
-    // triangles (the optimiser then slides them towards the input as far as validity allows).
-    if (r.hexes_per_layer.empty())
-      if (const std::size_t flattened = flatten_front_nodes_of_poor_hexes(r.mesh, layers.fronts.back(), first_core))
-        r.warnings.push_back(fmt::format("{}: {} surface nodes left on the remeshed triangles instead of the "
-                                         "input (curvature tight for size {:.4g})", name, flattened, r.size));
-    if (r.mesh.hexes.size() > options.max_hexes)
-      throw InputError(fmt::format("{}: the mesh has {} hexes, more than the limit of {} (--max-hexes); "
-                                   "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
+  if (options.shell_only) return r;
+  clock.start("core", note);
+  const std::size_t first_core = r.mesh.hexes.size();
+  r.core = fill_void(r.mesh, layers.fronts.back(), name);
+  r.region.resize(r.mesh.hexes.size(), 0);
+  // Split hexes the projected surface nodes inverted or flattened get them back on their
+  // triangles (the optimiser then slides them towards the input as far as validity allows).
+  if (r.hexes_per_layer.empty())
+    if (const std::size_t flattened = flatten_front_nodes_of_poor_hexes(r.mesh, layers.fronts.back(), first_core))
+      r.warnings.push_back(fmt::format("{}: {} surface nodes left on the remeshed triangles instead of the "
+                                       "input (curvature tight for size {:.4g})", name, flattened, r.size));
+  if (r.mesh.hexes.size() > options.max_hexes)
+    throw InputError(fmt::format("{}: the mesh has {} hexes, more than the limit of {} (--max-hexes); "
+                                 "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
 
-    clock.start("optimise", note);
-    // Surface nodes slide on the input or along its feature curves, corners stay (see
-    // slide_on_input); the rest move freely.
-    std::vector<char> mobility(r.mesh.points.size(), kFree);
-    const auto project = front::slide_on_input(r.mesh.points, layers.on_feature, on_input, curves, r.size, mobility);
-    if (r.core.peeled > 0) {
-      // Tets left off the boundary (see fill_void): the nodes they uncovered slide on the input
-      // too; the surface nodes they took along stay out of the optimiser and are dropped below.
-      for (const FaceUse& f : boundary_faces(r.mesh))
-        for (int v : f.key)
-          if (static_cast<std::size_t>(v) >= layers.surface_nodes) mobility[v] = kSlides;
-      const std::vector<char> used = points_in_hexes(r.mesh);
-      for (std::size_t v = 0; v < layers.surface_nodes; ++v)
-        if (!used[v]) mobility[v] = kFixed;
-    }
-    const std::string label = note.empty() ? "optimise" : "optimise " + note;
-    r.optimisation = optimise(
-        r.mesh, mobility, options.optimise, project,
-        [&](double f) {
-          if (progress) progress(label, f);
-        });
+  clock.start("optimise", note);
+  const Freedom freedom = optimiser_freedom(r, layers, on_input, curves);
+  OptimiseOptions first_phases = options.optimise;
+  first_phases.condition_sweeps = 0;
+  const double share = share_before_descent(options.optimise);
+  const std::string label = note.empty() ? "optimise" : "optimise " + note;
+  r.optimisation = optimise(r.mesh, freedom.mobility, first_phases, freedom.project, [&](double f) {
+    if (progress) progress(label, share * f);
+  });
+  return r;
+}
+
+// The rest of the pipeline on a mesh from fill_and_raise (of `layers` or its first layers): the
+// optimiser's last phase (Σκ² descent), then the self-check. Throws as mesh_surface does.
+void descend_and_check(MeshResult& r, const front::Layers& layers, const SurfaceMesh& input,
+                       const front::SurfaceProjector& on_input, const front::FeatureCurves& curves,
+                       const MeshOptions& options, const std::string& name, StageClock& clock,
+                       const Progress& progress) {
+  if (!options.shell_only) {
+    clock.start("optimise");
+    const Freedom freedom = optimiser_freedom(r, layers, on_input, curves);
+    OptimiseOptions last_phase = options.optimise;
+    last_phase.smoothing_sweeps = last_phase.worst_sweeps = 0;
+    const double share = share_before_descent(options.optimise);
+    const OptimiseResult descent = optimise(r.mesh, freedom.mobility, last_phase, freedom.project, [&](double f) {
+      if (progress) progress("optimise", share + (1 - share) * f);
+    });
+    r.optimisation.min_scaled_jacobian_after = descent.min_scaled_jacobian_after;
+    r.optimisation.mean_condition_after = descent.mean_condition_after;
+    r.optimisation.moves += descent.moves;
     drop_unused_points(r.mesh);
   }
 
-  clock.start("check", note);
+  clock.start("check");
   r.check = check_mesh(r.mesh);
   if (!r.check.ok) throw SelfCheckFailed(fmt::format("{}: self-check failed: {}", name, r.check.reason));
   if (!options.shell_only) {
@@ -142,7 +183,6 @@ MeshResult fill_optimise_check(MeshResult r, const front::Layers& layers, const 
                                            "size {:.4g}: try a smaller --size",
                                            name, r.boundary_distance, tolerance, r.size));
   }
-  return r;
 }
 
 // The whole pipeline at one size. `on_input`: closest points on `input`, for the front's mid and
@@ -177,34 +217,45 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
     throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
                                      "fills the whole part", name, layers.stop_reason));
 
-  MeshResult r = fill_optimise_check(base, layers, input, on_input, curves, options, name, clock, progress, "");
+  MeshResult r = fill_and_raise(base, layers, on_input, curves, options, name, clock, progress, "");
   // Where the fronts came close, the core between them is a thin sheet or tube of tets whose
   // split hexes the optimiser cannot raise to its target (a dumbbell's neck: min scaled Jacobian
   // 0.153 with 5 layers, 0.200 with 4, 0.300 with 3; CAD fillet parts 0.292 → 0.300 with one
   // layer fewer). So with the layer count automatic and the minimum below the target, up to two
-  // fewer layers are tried (the layers are reused; only the core and what follows run again),
-  // each kept if its minimum is higher by 0.01 or reaches the target (a layer fewer lowers the
-  // mean: 0.012 on a CAD part whose minimum rose 0.003). The first layer always stays: it is what
-  // follows the surface, and dropping it traded mean 0.057 for 0.016 of minimum on that part.
-  // The optimiser lifts corners to its target, so a minimum that reached it ends within 1e-3 of it.
+  // fewer layers are tried (the layers are reused; only the core and the optimiser's first
+  // phases run again), each kept if its minimum is higher by 0.01 or reaches the target (a layer
+  // fewer lowers the mean: 0.012 on a CAD part whose minimum rose 0.003). The first layer always
+  // stays: it is what follows the surface, and dropping it traded mean 0.057 for 0.016 of
+  // minimum on that part. The optimiser lifts corners to its target, so a minimum that reached it
+  // ends within 1e-3 of it.
   const double reached = options.optimise.worst_target - 1e-3;
+  std::optional<MeshResult> all_layers;  // when fewer are kept: the fallback if their mesh fails its check
   if (!options.shell_only && options.layers.max_layers < 0 && built > 1 &&
       r.optimisation.min_scaled_jacobian_after < reached) {
     r.layer_trials.push_back({built, r.optimisation.min_scaled_jacobian_after});
     for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && r.optimisation.min_scaled_jacobian_after < reached; --k) {
       std::optional<MeshResult> fewer;
       try {
-        fewer = fill_optimise_check(base, front::first_layers(layers, k), input, on_input, curves, options, name, clock,
-                                    progress, fmt::format("({} layers)", k));
+        fewer = fill_and_raise(base, front::first_layers(layers, k), on_input, curves, options, name, clock, progress,
+                               fmt::format("({} layers)", k));
       } catch (const MeshingFailure&) {
-        break;  // keep the mesh with more layers, which passed its check
+        break;  // TetGen refused this front: keep the mesh with more layers
       }
       r.layer_trials.push_back({k, fewer->optimisation.min_scaled_jacobian_after});
       const double gain = fewer->optimisation.min_scaled_jacobian_after - r.optimisation.min_scaled_jacobian_after;
       if (!(gain >= 0.01 || (gain > 0 && fewer->optimisation.min_scaled_jacobian_after >= reached))) break;
-      fewer->layer_trials = std::move(r.layer_trials);
+      fewer->layer_trials = r.layer_trials;
+      if (!all_layers) all_layers = std::move(r);
       r = std::move(*fewer);
     }
+  }
+  try {
+    descend_and_check(r, layers, input, on_input, curves, options, name, clock, progress);
+  } catch (const MeshingFailure&) {
+    if (!all_layers) throw;
+    all_layers->layer_trials = std::move(r.layer_trials);
+    r = std::move(*all_layers);  // fewer layers failed the check: the mesh with all of them
+    descend_and_check(r, layers, input, on_input, curves, options, name, clock, progress);
   }
   clock.start("");
   r.seconds = std::move(seconds);

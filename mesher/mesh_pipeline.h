@@ -37,8 +37,9 @@ struct MeshResult {
   std::vector<std::size_t> hexes_per_layer;
   std::string layer_stop_reason;
   std::size_t layer_collisions = 0;     ///< overlapping hex pairs in the layer that stopped the front
-  /// (layer count, min scaled Jacobian) of each mesh made with fewer layers than the front
-  /// reached, the first entry the full count; empty when none was tried (see mesh_surface)
+  /// (layer count, min scaled Jacobian after the optimiser's first two phases) of each mesh made
+  /// with fewer layers than the front reached, the first entry the full count; empty when none
+  /// was tried (see mesh_surface)
   std::vector<std::pair<std::size_t, double>> layer_trials;
   std::size_t surface_triangles = 0, surface_features = 0;
   double size = 0;                      ///< the h used

@@ -410,13 +410,17 @@ TEST(MeshCommand, WhereTheFrontsLeaveAThinCoreFewerLayersAreKept) {
   EXPECT_EQ(static_cast<std::size_t>(kept), j["front"]["hexes_per_layer"].size());
   expect_follows_input(ind, io::read_surface(input));
 
-  // With the layer count chosen (--layers) it stands: the mesh of all the layers, nothing retried.
+  // With the layer count chosen (--layers) it stands: the mesh of all the layers, nothing retried
+  // (its minimum is the trial's, from the optimiser's first phases, or higher: the last phase
+  // never lowers it).
   const auto [chosen, chosen_out, chosen_j] =
       run_mesh(input, fmt::format("--size 1.5 --layers {} -q", reached), "dumbbell_chosen");
   ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
   EXPECT_EQ(chosen_j["front"]["layers"].get<int>(), reached);
   EXPECT_FALSE(chosen_j["front"].contains("layer_trials"));
-  EXPECT_NEAR(check_file(chosen_out).min_sj, min_reached, 1e-9);
+  const double chosen_min = check_file(chosen_out).min_sj;
+  EXPECT_GE(chosen_min, min_reached - 1e-12);
+  EXPECT_LT(chosen_min, min_reached + 0.01);
 }
 
 TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
