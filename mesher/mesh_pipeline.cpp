@@ -240,6 +240,8 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
                                fmt::format("({} layers)", k));
       } catch (const MeshingFailure&) {
         break;  // TetGen refused this front: keep the mesh with more layers
+      } catch (const InputError&) {
+        break;  // over --max-hexes with this core: the same
       }
       r.layer_trials.push_back({k, fewer->optimisation.min_scaled_jacobian_after});
       const double gain = fewer->optimisation.min_scaled_jacobian_after - r.optimisation.min_scaled_jacobian_after;
