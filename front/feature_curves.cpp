@@ -51,7 +51,9 @@ FeatureCurves::FeatureCurves(const SurfaceMesh& triangles, double angle) : tree_
     return Vec3(p[0], p[1], p[2]);
   };
   // Sharp edges at each vertex, then the vertices where curves pass through (two sharp edges,
-  // turning less than 30°).
+  // turning less than 5°). A node sliding past a vertex where the input's curve bends more would
+  // cut that corner of the input: on a CAD cylinder's 48-gon rims (7.5° a vertex) that took the
+  // boundary from 0.46% to 0.49–0.50% of the diagonal off the input.
   std::vector<std::vector<int>> at_vertex(triangles.n_vertices());
   for (auto e : triangles.edges()) {
     if (!sharp[e.idx()]) continue;
@@ -75,7 +77,7 @@ FeatureCurves::FeatureCurves(const SurfaceMesh& triangles, double angle) : tree_
       return position(a == v ? triangles.to_vertex_handle(h) : a);
     };
     const Vec3 p = position(v), u = (p - other(edges[0])).normalized(), w = (other(edges[1]) - p).normalized();
-    if (u.dot(w) < std::cos(30.0 * M_PI / 180.0)) continue;
+    if (u.dot(w) < std::cos(5.0 * M_PI / 180.0)) continue;
     passes[v.idx()] = 1;
     parent[root(parent, segment_of_edge[edges[1]])] = root(parent, segment_of_edge[edges[0]]);
   }

@@ -13,8 +13,8 @@ namespace plaster::front {
 
 /// The sharp edges of a triangle surface (dihedral angle above `angle` degrees) chained into
 /// curves: runs of edges through vertices with exactly two sharp edges that turn there by less
-/// than 30°. A vertex where three curves meet, or where a curve turns, ends them (a corner of
-/// the part). A CGAL AABB tree over all segments answers which curve a point is on and the
+/// than 5°. A vertex where three curves meet, or where a curve turns more (a corner of the part,
+/// or a vertex of a coarse polygon standing for a round edge), ends them. A CGAL AABB tree over all segments answers which curve a point is on and the
 /// closest point of a given curve; queries from several threads at once are safe.
 class FeatureCurves {
  public:
@@ -42,7 +42,7 @@ class SurfaceProjector;
 
 /// How the optimiser moves the surface nodes [0, on_feature.size()) of `points`: a node on a
 /// sharp feature within 0.05 h of one of the input's feature curves slides along it, other
-/// feature nodes (the part's corners, where curves meet or turn) stay, the rest slide on the
+/// feature nodes (at the curves' ends, where they meet or turn) stay, the rest slide on the
 /// input. Sets those nodes' `mobility` and returns the projection of a sliding node (safe to call
 /// from several threads; it refers to `input` and `curves`).
 std::function<Vec3(int, const Vec3&)> slide_on_input(const std::vector<Vec3>& points,

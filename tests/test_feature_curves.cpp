@@ -1,5 +1,5 @@
-// Feature curves: a box's 12 edges end at its corners, a faceted cylinder's rims are closed loops,
-// and closest points stay on the curve asked for.
+// Feature curves: a box's 12 edges end at its corners, a finely faceted cylinder's rims are closed
+// loops and a coarse one's end at every vertex, and closest points stay on the curve asked for.
 #include "front/feature_curves.h"
 
 #include "tests/support/cad_exports.h"
@@ -29,22 +29,32 @@ TEST(FeatureCurves, ABoxHasTwelveEdgesEndingAtItsCorners) {
   EXPECT_EQ(curves.curve_at({2, 0.1, 0}, 0.05), -1);
 }
 
-TEST(FeatureCurves, ACylindersRimsAreClosedLoops) {
-  // 48 facets: the rims turn 7.5° at each vertex, the side edges between facets bend 7.5° (smooth).
+TEST(FeatureCurves, AFineRimIsAClosedLoopACoarseOneEndsAtEveryVertex) {
   const double radius = 5, length = 12;
-  const front::FeatureCurves curves(test::faceted_cylinder(radius, length, 48), 40);
-  EXPECT_EQ(curves.curves(), 2u);
-  const int bottom = curves.curve_at({radius, 0, 0}, 0.05), top = curves.curve_at({radius, 0, length}, 0.05);
+  // 120 facets: the rims turn 3° at each vertex (the side edges between facets bend 3°: smooth).
+  const front::FeatureCurves fine(test::faceted_cylinder(radius, length, 120), 40);
+  EXPECT_EQ(fine.curves(), 2u);
+  const int bottom = fine.curve_at({radius, 0, 0}, 0.05), top = fine.curve_at({radius, 0, length}, 0.05);
   ASSERT_GE(bottom, 0);
   ASSERT_GE(top, 0);
   EXPECT_NE(bottom, top);
   // A loop has no ends: every rim vertex is on the curve, and points slide round it.
-  for (int k = 0; k < 48; ++k) {
-    const double a = 2 * M_PI * k / 48;
-    EXPECT_EQ(curves.curve_at({radius * std::cos(a), radius * std::sin(a), 0}, 0.05), bottom) << k;
+  for (int k = 0; k < 120; ++k) {
+    const double a = 2 * M_PI * k / 120;
+    EXPECT_EQ(fine.curve_at({radius * std::cos(a), radius * std::sin(a), 0}, 0.05), bottom) << k;
   }
-  const Vec3 q = curves.closest_point(bottom, {0, 7, 0.5});
+  const Vec3 q = fine.closest_point(bottom, {0, 7, 0.5});
   EXPECT_NEAR(q.z(), 0, 1e-12);
   EXPECT_NEAR(std::atan2(q.y(), q.x()), M_PI / 2, 1e-12);  // a vertex of the rim lies at 90°
   EXPECT_NEAR(q.norm(), radius, 1e-12);
+
+  // 48 facets turn 7.5° a vertex: each rim segment is a curve of its own, ending at the vertices,
+  // so a node cannot slide past one (it would cut the input's corner there).
+  const front::FeatureCurves coarse(test::faceted_cylinder(radius, length, 48), 40);
+  EXPECT_EQ(coarse.curves(), 96u);
+  const Vec3 a(radius, 0, 0), b(radius * std::cos(M_PI / 24), radius * std::sin(M_PI / 24), 0);
+  const int segment = coarse.curve_at(0.5 * (a + b), 0.05);
+  ASSERT_GE(segment, 0);
+  EXPECT_EQ(coarse.curve_at(a, 0.05), -1);
+  EXPECT_TRUE(coarse.closest_point(segment, a + (a - b)).isApprox(a, 1e-12));
 }
