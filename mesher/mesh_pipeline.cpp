@@ -111,11 +111,17 @@ double share_before_descent(const OptimiseOptions& o) {
   return all > 0 ? static_cast<double>(o.smoothing_sweeps + o.worst_sweeps) / all : 0.0;
 }
 
+// A mesh from fill_and_raise, and how the optimiser may move its nodes (again in its last phase).
+struct Raised {
+  MeshResult mesh;
+  Freedom freedom;
+};
+
 // The pipeline after the front, up to what decides between layer counts: on `layers`, into a
 // copy of `r` (which has the surface stage's fields), the core and the optimiser's first two
 // phases (smoothing, raising the worst corners) — its last phase never lowers the minimum
 // scaled Jacobian they leave. `note` goes into the progress line.
-MeshResult fill_and_raise(MeshResult r, const front::Layers& layers, const front::SurfaceProjector& on_input,
+Raised fill_and_raise(MeshResult r, const front::Layers& layers, const front::SurfaceProjector& on_input,
                           const front::FeatureCurves& curves, const MeshOptions& options, const std::string& name,
                           StageClock& clock, const Progress& progress, const std::string& note) {
   r.mesh = layers.mesh;
@@ -123,7 +129,7 @@ MeshResult fill_and_raise(MeshResult r, const front::Layers& layers, const front
   r.hexes_per_layer = layers.hexes_per_layer;
   r.layer_stop_reason = layers.stop_reason;
   r.layer_collisions = layers.collisions;
-  if (options.shell_only) return r;
+  if (options.shell_only) return {std::move(r), {}};
   clock.start("core", note);
   const std::size_t first_core = r.mesh.hexes.size();
   r.core = fill_void(r.mesh, layers.fronts.back(), name);
@@ -139,7 +145,7 @@ MeshResult fill_and_raise(MeshResult r, const front::Layers& layers, const front
                                  "use a larger --size", name, r.mesh.hexes.size(), options.max_hexes));
 
   clock.start("optimise", note);
-  const Freedom freedom = optimiser_freedom(r, layers, on_input, curves);
+  Freedom freedom = optimiser_freedom(r, layers, on_input, curves);
   OptimiseOptions first_phases = options.optimise;
   first_phases.condition_sweeps = 0;
   const double share = share_before_descent(options.optimise);
@@ -147,18 +153,17 @@ MeshResult fill_and_raise(MeshResult r, const front::Layers& layers, const front
   r.optimisation = optimise(r.mesh, freedom.mobility, first_phases, freedom.project, [&](double f) {
     if (progress) progress(label, share * f);
   });
-  return r;
+  return {std::move(r), std::move(freedom)};
 }
 
-// The rest of the pipeline on a mesh from fill_and_raise (of `layers` or its first layers): the
-// optimiser's last phase (Σκ² descent), then the self-check. Throws as mesh_surface does.
-void descend_and_check(MeshResult& r, const front::Layers& layers, const SurfaceMesh& input,
-                       const front::SurfaceProjector& on_input, const front::FeatureCurves& curves,
-                       const MeshOptions& options, const std::string& name, StageClock& clock,
-                       const Progress& progress) {
+// The rest of the pipeline on a mesh from fill_and_raise: the optimiser's last phase (Σκ²
+// descent), then the self-check. Throws as mesh_surface does.
+void descend_and_check(Raised& raised, const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
+                       StageClock& clock, const Progress& progress) {
+  MeshResult& r = raised.mesh;
   if (!options.shell_only) {
     clock.start("optimise");
-    const Freedom freedom = optimiser_freedom(r, layers, on_input, curves);
+    const Freedom& freedom = raised.freedom;
     OptimiseOptions last_phase = options.optimise;
     last_phase.smoothing_sweeps = last_phase.worst_sweeps = 0;
     const double share = share_before_descent(options.optimise);
@@ -217,7 +222,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
     throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
                                      "fills the whole part", name, layers.stop_reason));
 
-  MeshResult r = fill_and_raise(base, layers, on_input, curves, options, name, clock, progress, "");
+  Raised r = fill_and_raise(base, layers, on_input, curves, options, name, clock, progress, "");
   // Where the fronts came close, the core between them is a thin sheet or tube of tets whose
   // split hexes the optimiser cannot raise to its target (a dumbbell's neck: min scaled Jacobian
   // 0.153 with 5 layers, 0.200 with 4, 0.300 with 3; CAD fillet parts 0.292 → 0.300 with one
@@ -229,12 +234,12 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   // minimum on that part. The optimiser lifts corners to its target, so a minimum that reached it
   // ends within 1e-3 of it.
   const double reached = options.optimise.worst_target - 1e-3;
-  std::optional<MeshResult> all_layers;  // when fewer are kept: the fallback if their mesh fails its check
+  std::optional<Raised> all_layers;  // when fewer are kept: the fallback if their mesh fails its check
   if (!options.shell_only && options.layers.max_layers < 0 && built > 1 &&
-      r.optimisation.min_scaled_jacobian_after < reached) {
-    r.layer_trials.push_back({built, r.optimisation.min_scaled_jacobian_after});
-    for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && r.optimisation.min_scaled_jacobian_after < reached; --k) {
-      std::optional<MeshResult> fewer;
+      r.mesh.optimisation.min_scaled_jacobian_after < reached) {
+    r.mesh.layer_trials.push_back({built, r.mesh.optimisation.min_scaled_jacobian_after});
+    for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && r.mesh.optimisation.min_scaled_jacobian_after < reached; --k) {
+      std::optional<Raised> fewer;
       try {
         fewer = fill_and_raise(base, front::first_layers(layers, k), on_input, curves, options, name, clock, progress,
                                fmt::format("({} layers)", k));
@@ -243,25 +248,25 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
       } catch (const InputError&) {
         break;  // over --max-hexes with this core: the same
       }
-      r.layer_trials.push_back({k, fewer->optimisation.min_scaled_jacobian_after});
-      const double gain = fewer->optimisation.min_scaled_jacobian_after - r.optimisation.min_scaled_jacobian_after;
-      if (!(gain >= 0.01 || (gain > 0 && fewer->optimisation.min_scaled_jacobian_after >= reached))) break;
-      fewer->layer_trials = r.layer_trials;
+      r.mesh.layer_trials.push_back({k, fewer->mesh.optimisation.min_scaled_jacobian_after});
+      const double gain = fewer->mesh.optimisation.min_scaled_jacobian_after - r.mesh.optimisation.min_scaled_jacobian_after;
+      if (!(gain >= 0.01 || (gain > 0 && fewer->mesh.optimisation.min_scaled_jacobian_after >= reached))) break;
+      fewer->mesh.layer_trials = r.mesh.layer_trials;
       if (!all_layers) all_layers = std::move(r);
       r = std::move(*fewer);
     }
   }
   try {
-    descend_and_check(r, layers, input, on_input, curves, options, name, clock, progress);
+    descend_and_check(r, input, options, name, clock, progress);
   } catch (const MeshingFailure&) {
     if (!all_layers) throw;
-    all_layers->layer_trials = std::move(r.layer_trials);
+    all_layers->mesh.layer_trials = std::move(r.mesh.layer_trials);
     r = std::move(*all_layers);  // fewer layers failed the check: the mesh with all of them
-    descend_and_check(r, layers, input, on_input, curves, options, name, clock, progress);
+    descend_and_check(r, input, options, name, clock, progress);
   }
   clock.start("");
-  r.seconds = std::move(seconds);
-  return r;
+  r.mesh.seconds = std::move(seconds);
+  return std::move(r.mesh);
 }
 }  // namespace
 
