@@ -1,6 +1,7 @@
 // The optimiser: never lowers the minimum scaled Jacobian, improves a jittered grid, keeps fixed
 // nodes, keeps sliding nodes on their surface or curve, and gives the same mesh on any number of
 // threads.
+#include "mesher/core/hex_element.h"
 #include "mesher/core/optimise.h"
 #include "mesher/core/quality.h"
 #include "tests/support/random_hex.h"
@@ -34,7 +35,53 @@ std::vector<char> box_mobility(const HexMesh& m, bool slide_bottom) {
   }
   return mobility;
 }
+
+// Σκ² and the minimum scaled Jacobian over all 8 corners of `hexes`, from quality.h's per-corner
+// metrics: a reference independent of node_quality's adjugate formulas.
+std::pair<double, double> corner_sums(const HexMesh& m, const std::vector<int>& hexes) {
+  double kappa2 = 0, min_sj = 1;
+  for (int c : hexes)
+    for (int k = 0; k < 8; ++k) {
+      const Mat3 a = corner_jacobian(hex_points(m, c), k);
+      kappa2 += std::pow(corner_condition_number(a), 2);
+      min_sj = std::min(min_sj, corner_scaled_jacobian(a));
+    }
+  return {kappa2, min_sj};
+}
 }  // namespace
+
+TEST(Optimise, NodeQualityGradientMatchesFiniteDifferences) {
+  // Corners that do not move with v are constant, so the derivative of Σκ² over all corners of
+  // v's hexes is node_quality's gradient; its sums differ from the reference by a constant.
+  HexMesh m = jittered_grid();
+  std::vector<std::vector<int>> hexes_of(m.points.size());
+  for (std::size_t c = 0; c < m.hexes.size(); ++c)
+    for (int v : m.hexes[c]) hexes_of[v].push_back(static_cast<int>(c));
+  int checked = 0;
+  for (int v = 0; v < static_cast<int>(m.points.size()); v += 5) {
+    if (hexes_of[v].size() != 8) continue;  // interior nodes: 4 moving corners in each of 8 hexes
+    Vec3 g;
+    const NodeQuality q = node_quality(m, hexes_of[v], v, &g);
+    const auto [kappa2, min_sj] = corner_sums(m, hexes_of[v]);
+    if (!std::isfinite(kappa2)) continue;  // an inverted corner (the jitter is large)
+    EXPECT_GE(q.min_sj, min_sj - 1e-12);  // over a subset of the corners: never lower
+    Vec3 fd;
+    const Vec3 start = m.points[v];
+    for (int a = 0; a < 3; ++a) {
+      const double step = 1e-6;
+      m.points[v] = start + step * Vec3::Unit(a);
+      const double up = corner_sums(m, hexes_of[v]).first, up_local = node_quality(m, hexes_of[v], v).kappa2;
+      m.points[v] = start - step * Vec3::Unit(a);
+      const double down = corner_sums(m, hexes_of[v]).first, down_local = node_quality(m, hexes_of[v], v).kappa2;
+      m.points[v] = start;
+      fd(a) = (up - down) / (2 * step);
+      EXPECT_NEAR(up_local - down_local, up - down, 1e-6 * std::abs(kappa2)) << v;
+    }
+    EXPECT_LT((g - fd).norm(), 1e-5 * std::max(1.0, fd.norm())) << v << ": " << g.transpose() << " vs " << fd.transpose();
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
 
 TEST(Optimise, ImprovesAJitteredGridWithoutLoweringItsMinimum) {
   HexMesh m = jittered_grid();

@@ -32,20 +32,11 @@ const std::array<std::array<MovingCorner, 4>, 8> kMovingCorners = [] {
   }
   return t;
 }();
+}  // namespace
 
-// Quality of the corners that move with node v, in every hex around v: their minimum scaled
-// Jacobian, Σκ and Σκ², and with `gradient` ∂Σκ²/∂x_v, from
-// ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for A = [x_j−x_i, x_k−x_i, x_l−x_i]. Metrics come from the
-// cross products of A's columns (adj A), without inverting A. An inverted corner, or (for a trial
-// position) a corner below `reject_below` scaled Jacobian, ends the scan: infinite sums.
-struct Local {
-  double min_sj = std::numeric_limits<double>::infinity();
-  double kappa = 0, kappa2 = 0;
-};
-
-Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr,
-                    double reject_below = -std::numeric_limits<double>::infinity()) {
-  Local q;
+NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient,
+                         double reject_below) {
+  NodeQuality q;
   const auto rejected = [&q] {
     q.kappa = q.kappa2 = std::numeric_limits<double>::infinity();
     return q;
@@ -69,18 +60,19 @@ Local local_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, V
       q.kappa += std::sqrt(a2 * i2);
       q.kappa2 += a2 * i2;
       if (!gradient) continue;
-      Mat3 A, inv;
-      A << a, b, d;
-      inv << bd.transpose(), da.transpose(), ab.transpose();
-      inv /= det;
-      const Mat3 dA = 2.0 * i2 * A - 2.0 * a2 * inv.transpose() * inv * inv.transpose();
-      if (m.column >= 0) *gradient += dA.col(m.column);
-      else *gradient -= dA.rowwise().sum();
+      // Only one column of ∂κ²/∂A is needed (the own corner: minus their sum), so A⁻ᵀA⁻¹A⁻ᵀ is
+      // applied to a vector: A⁻¹ has rows bd, da, ab over det, A⁻ᵀ those as columns.
+      const Vec3 row = m.column == 0 ? bd : m.column == 1 ? da : m.column == 2 ? ab : Vec3(bd + da + ab);
+      const Vec3 column = m.column == 0 ? a : m.column == 1 ? b : m.column == 2 ? d : Vec3(a + b + d);
+      const Vec3 y(bd.dot(row), da.dot(row), ab.dot(row));
+      const Vec3 z = (y(0) * bd + y(1) * da + y(2) * ab) / (det * det * det);
+      const Vec3 dA = 2.0 * i2 * column - 2.0 * a2 * z;
+      if (m.column >= 0) *gradient += dA;
+      else *gradient -= dA;
     }
   }
   return q;
 }
-}  // namespace
 
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options,
                         const std::function<Vec3(int node, const Vec3& p)>& project,
@@ -178,14 +170,14 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   };
   // Phase 1: smart Laplacian smoothing towards the hex-edge neighbours' centroid.
   run_sweeps(options.smoothing_sweeps, 0.7, [&](int v) {
-    const Local old = local_quality(mesh, hexes_of[v], v);
+    const NodeQuality old = node_quality(mesh, hexes_of[v], v);
     Vec3 centroid = Vec3::Zero();
     for (int n : neighbours[v]) centroid += mesh.points[n];
     centroid /= static_cast<double>(neighbours[v].size());
     const Vec3 start = mesh.points[v];
     for (double step : {1.0, 0.5, 0.25}) {
       place(v, start + step * (centroid - start));
-      const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
+      const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
       if (q.min_sj >= old.min_sj && q.kappa < old.kappa) return true;
     }
     mesh.points[v] = start;
@@ -195,16 +187,16 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   // central-difference gradient of the local minimum scaled Jacobian (the worst corner's, where
   // one corner is the minimum); a step is kept only if that minimum rises.
   run_sweeps(options.worst_sweeps, options.worst_target, [&](int v) {
-    const Local old = local_quality(mesh, hexes_of[v], v);
+    const NodeQuality old = node_quality(mesh, hexes_of[v], v);
     if (!(old.min_sj < options.worst_target)) return false;
     const double edge = mean_edge(v), h = 1e-4 * edge;
     const Vec3 start = mesh.points[v];
     Vec3 g;
     for (int a = 0; a < 3; ++a) {
       place(v, start + h * Vec3::Unit(a));
-      const double up = local_quality(mesh, hexes_of[v], v).min_sj;
+      const double up = node_quality(mesh, hexes_of[v], v).min_sj;
       place(v, start - h * Vec3::Unit(a));
-      const double down = local_quality(mesh, hexes_of[v], v).min_sj;
+      const double down = node_quality(mesh, hexes_of[v], v).min_sj;
       mesh.points[v] = start;
       g(a) = (up - down) / (2 * h);
     }
@@ -213,7 +205,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     double step = 0.05 * edge;
     for (int k = 0; k < 5; ++k, step *= 0.5) {
       place(v, start + step * direction);
-      const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
+      const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
       if (q.min_sj > old.min_sj + 1e-9) return true;
     }
     mesh.points[v] = start;
@@ -223,14 +215,14 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   // Phase 3 (never undoes phase 2: no move lowers a local minimum): descent of Σκ² at each node; first step 10% of the local edge length, halved 4 times.
   run_sweeps(options.condition_sweeps, 0.7, [&](int v) {
     Vec3 g;
-    const Local old = local_quality(mesh, hexes_of[v], v, &g);
+    const NodeQuality old = node_quality(mesh, hexes_of[v], v, &g);
     if (!std::isfinite(old.kappa2) || g.squaredNorm() == 0) return false;
     const Vec3 start = mesh.points[v];
     const Vec3 direction = -g.normalized();
     double step = 0.1 * mean_edge(v);
     for (int k = 0; k < 5; ++k, step *= 0.5) {
       place(v, start + step * direction);
-      const Local q = local_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
+      const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
       if (q.kappa2 < old.kappa2 && q.min_sj >= old.min_sj) return true;
     }
     mesh.points[v] = start;

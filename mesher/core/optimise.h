@@ -4,6 +4,7 @@
 #include "mesher/core/hex_mesh.h"
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace plaster {
@@ -27,6 +28,19 @@ enum NodeMobility : char {
   kFixed = 1,   ///< not at all
   kSlides = 2,  ///< along a surface or curve: every trial position is mapped by `project`
 };
+
+/// Quality of the corners whose Jacobian moves with node v (its own corner and the 3 corners it is
+/// an edge neighbour of) in each of `hexes` (those holding v): their minimum scaled Jacobian, Σκ
+/// and Σκ², and with `gradient` ∂(Σκ²)/∂x_v, from ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for
+/// A = [x_j−x_i, x_k−x_i, x_l−x_i], computed from the cross products of A's columns (adj A) without
+/// inverting A. An inverted corner, or one below `reject_below` scaled Jacobian (for a trial
+/// position), ends the scan with infinite sums.
+struct NodeQuality {
+  double min_sj = std::numeric_limits<double>::infinity();
+  double kappa = 0, kappa2 = 0;
+};
+NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr,
+                         double reject_below = -std::numeric_limits<double>::infinity());
 
 /// Improves node positions in three phases: smart Laplacian smoothing (towards the centroid of
 /// the hex-edge neighbours, steps 1, ½, ¼); raising the worst corners (nodes of hexes below
