@@ -102,6 +102,28 @@ TEST(Optimise, ImprovesAJitteredGridWithoutLoweringItsMinimum) {
     }
 }
 
+TEST(Optimise, TheDescentTradesGoodCornersForAllTheRest) {
+  // Σκ² descent alone, once keeping every node's local minimum scaled Jacobian (floor above 1)
+  // and once letting free nodes lower theirs down to the default floor: the second goes further
+  // and still never lowers the mesh's minimum.
+  const HexMesh start = jittered_grid();
+  const std::vector<char> mobility = box_mobility(start, false);
+  OptimiseOptions descent;
+  descent.smoothing_sweeps = descent.worst_sweeps = 0;
+  HexMesh strict = start, traded = start;
+  OptimiseOptions keep_minima = descent;
+  keep_minima.descent_floor = 2;
+  optimise(strict, mobility, keep_minima);
+  optimise(traded, mobility, descent);
+  const QualitySummary q0 = summarize_quality(start), qs = summarize_quality(strict), qt = summarize_quality(traded);
+  EXPECT_LT(qs.mean_corner_condition, q0.mean_corner_condition);
+  EXPECT_LT(qt.mean_corner_condition, qs.mean_corner_condition - 0.003)  // 3.025 → 3.018
+      << q0.mean_corner_condition << " → " << qs.mean_corner_condition << " / " << qt.mean_corner_condition;
+  EXPECT_GE(qs.min_scaled_jacobian, q0.min_scaled_jacobian);
+  EXPECT_GE(qt.min_scaled_jacobian, q0.min_scaled_jacobian);
+  EXPECT_LE(qt.inverted, q0.inverted);  // an inverted hex's nodes have no finite Σκ² to descend
+}
+
 TEST(Optimise, SlidingNodesStayOnTheirSurface) {
   HexMesh m = jittered_grid();
   // Tilt the bottom face's interior nodes off their grid positions within the plane z = 0.

@@ -212,18 +212,30 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     return false;
   });
 
-  // Phase 3 (never undoes phase 2: no move lowers a local minimum): descent of Σκ² at each node; first step 10% of the local edge length, halved 4 times.
+  // Phase 3: descent of Σκ² at each node; first step 10% of the local edge length, halved 4
+  // times. Most descent steps lower some corner a little while they improve the rest: at a free
+  // node the local minimum may drop, but not below descent_floor nor the mesh's minimum now, so
+  // phase 2's minimum stands. (With every local minimum kept, 98% of the descents that failed on
+  // the flange failed for that, at every step length.) Sliding nodes keep their local minimum:
+  // freed too, they drifted on a cone's Ø0.6 tip at h 0.4 and left its rim 0.52% of the
+  // diagonal from the mesh, over the 0.5% goal (0.47% kept).
+  double mesh_min = std::numeric_limits<double>::infinity();
+  if (options.condition_sweeps > 0)
+    for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+      mesh_min = std::min(mesh_min, hex_scaled_jacobian(hex_points(mesh, c)));
+  const double descent_floor = std::max(mesh_min, options.descent_floor);
   run_sweeps(options.condition_sweeps, 0.7, [&](int v) {
     Vec3 g;
     const NodeQuality old = node_quality(mesh, hexes_of[v], v, &g);
     if (!std::isfinite(old.kappa2) || g.squaredNorm() == 0) return false;
+    const double floor = mobility[v] == kSlides ? old.min_sj : std::min(old.min_sj, descent_floor);
     const Vec3 start = mesh.points[v];
     const Vec3 direction = -g.normalized();
     double step = 0.1 * mean_edge(v);
     for (int k = 0; k < 5; ++k, step *= 0.5) {
       place(v, start + step * direction);
-      const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
-      if (q.kappa2 < old.kappa2 && q.min_sj >= old.min_sj) return true;
+      const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, floor);
+      if (q.kappa2 < old.kappa2 && q.min_sj >= floor) return true;
     }
     mesh.points[v] = start;
     return false;

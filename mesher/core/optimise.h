@@ -14,6 +14,7 @@ struct OptimiseOptions {
   int condition_sweeps = 8;     ///< passes of per-node condition-number descent
   int worst_sweeps = 8;         ///< passes raising the worst corners (local max–min ascent)
   double worst_target = 0.3;    ///< … at the nodes of hexes with scaled Jacobian below this
+  double descent_floor = 0.4;   ///< the descent may lower a free node's corners only down to this
 };
 
 struct OptimiseResult {
@@ -47,8 +48,9 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
 /// worst_target step along the gradient of their local minimum scaled Jacobian); then per-node
 /// descent of Σ κ² over the corners the node takes part in (analytic gradient, backtracking).
 /// A move is kept only if its phase's local objective improves and the minimum scaled Jacobian
-/// of the hexes around the node does not drop: the mesh's minimum scaled Jacobian can only rise,
-/// and no corner can invert (κ² is a barrier at det A → 0). A sliding node v is put back on its
+/// of the corners it moves does not drop (in the descent, at a free node, it may, but not below
+/// descent_floor nor the mesh's minimum when the descent starts), so the mesh's minimum scaled
+/// Jacobian can only rise, and no corner can invert (κ² is a barrier at det A → 0). A sliding node v is put back on its
 /// surface or curve by `project(v, p)` (e.g. the closest point on the input) at every trial, so
 /// it moves tangentially; `project` may be called from several threads at once. `progress(f)` is told
 /// the fraction f of the sweeps done after each sweep.
