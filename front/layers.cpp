@@ -50,6 +50,24 @@ SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points) {
   return m;
 }
 
+SurfaceMesh front_quad_surface(const Front& front, const std::vector<Vec3>& points) {
+  SurfaceMesh m;
+  std::map<int, SurfaceMesh::VertexHandle> handle;
+  const auto vertex = [&](int v) {
+    auto [it, inserted] = handle.try_emplace(v);
+    if (inserted) it->second = m.add_vertex({points[v].x(), points[v].y(), points[v].z()});
+    return it->second;
+  };
+  for (std::size_t t = 0; t < front.corners.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto corner = vertex(front.corners[t][k]), mid = vertex(front.mids[t][k]),
+                 centre = vertex(front.centres[t]), previous_mid = vertex(front.mids[t][(k + 2) % 3]);
+      m.add_face(corner, mid, centre);
+      m.add_face(corner, centre, previous_mid);
+    }
+  return m;
+}
+
 namespace {
 // Around each corner node: its patches, and which sector (maximal fan between feature edges)
 // each belongs to.

@@ -85,6 +85,10 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
 /// the void fill).
 SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
 
+/// The front's quads (corner k, mid of edge k→k+1, centre, mid of edge k−1→k of each patch),
+/// each as two triangles over `points`: the surface the mesh's boundary faces take from it.
+SurfaceMesh front_quad_surface(const Front& front, const std::vector<Vec3>& points);
+
 /// Advances layers while each new layer is valid: all its hexes positive with min scaled
 /// Jacobian ≥ options.min_scaled_jacobian (and, automatic mode, mean ≥ min_mean_scaled_jacobian;
 /// the first layer: the first_ thresholds), none overlapping an older hex it shares no node with,

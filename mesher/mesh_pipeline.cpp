@@ -156,6 +156,10 @@ Raised fill_and_raise(MeshResult r, const front::Layers& layers, const front::Su
   return {std::move(r), std::move(freedom)};
 }
 
+// How far the mesh boundary may be from the input (the self-check's tolerance): 0.5% of the
+// diagonal, or 0.3 h at sizes coarse for that.
+double boundary_tolerance(double diagonal, double size) { return std::max(0.005 * diagonal, 0.3 * size); }
+
 // The rest of the pipeline on a mesh from fill_and_raise: the optimiser's last phase (Σκ²
 // descent), then the self-check. Throws as mesh_surface does.
 void descend_and_check(Raised& raised, const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
@@ -181,7 +185,7 @@ void descend_and_check(Raised& raised, const SurfaceMesh& input, const MeshOptio
   if (!r.check.ok) throw SelfCheckFailed(fmt::format("{}: self-check failed: {}", name, r.check.reason));
   if (!options.shell_only) {
     r.boundary_distance = front::two_sided_distance(boundary_surface(r.mesh), input, 0.1 * r.size);
-    const double tolerance = std::max(0.005 * r.bounding_diagonal, 0.3 * r.size);
+    const double tolerance = boundary_tolerance(r.bounding_diagonal, r.size);
     if (r.boundary_distance > tolerance)
       throw SizeTooCoarse(fmt::format("{}: self-check failed: the mesh boundary is {:.4g} from the input "
                                            "surface (tolerance {:.4g}); the part has curves too tight for "
@@ -211,6 +215,22 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   for (char f : surface.feature_edge) base.surface_features += f;
   base.input_volume = surface.volume;
   base.bounding_diagonal = front::bounding_diagonal(input);
+  if (!(options.surface.size > 0)) {
+    // A default size too coarse for a detail shows on the front, before any hex: the mesh's
+    // boundary faces are the front's quads, their nodes on the input, and sliding keeps them
+    // there, so the mesh ends as far from the input as the front or farther (front → mesh: the
+    // cone at h 0.4 0.064 → 0.071, the flange at 0.75 0.106 → 0.124, a gyroid 1.178 → 1.178,
+    // OpenCASCADE's TR12J at 13.0 6.53 → 6.88). Such a size is given up here, not after the whole
+    // pipeline (TR12J: 22 s at 13.0, 161 s in all with two sizes given up).
+    std::vector<Vec3> points;
+    const front::Front outer = front::make_front(surface, points, &on_input);
+    const double distance = front::two_sided_distance(front::front_quad_surface(outer, points), input, 0.1 * size);
+    const double tolerance = boundary_tolerance(base.bounding_diagonal, size);
+    if (distance > tolerance)
+      throw SizeTooCoarse(fmt::format("{}: the front is {:.4g} from the input surface (tolerance {:.4g}) before "
+                                      "any hex: the part has curves too tight for size {:.4g}",
+                                      name, distance, tolerance, size));
+  }
 
   clock.start("layers");
   const front::Layers layers = front::plaster_layers(surface, options.layers, &on_input, &curves);

@@ -490,6 +490,8 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   EXPECT_LT(size, default_size);
   EXPECT_NE(r.err.find(fmt::format("meshed at size {:.4g}", size)), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("too coarse"), std::string::npos) << r.err;
+  // The default size is given up on its front, before any hex is made.
+  EXPECT_NE(r.err.find("before any hex"), std::string::npos) << r.err;
   const Independent ind = check_file(out);
   expect_valid(ind);
   EXPECT_NEAR(ind.volume, std::abs(surface_volume(io::read_surface(input))), 0.01 * ind.volume);
