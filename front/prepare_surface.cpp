@@ -41,7 +41,10 @@ using CVertex = CgalMesh::Vertex_index;
 using CEdge = CgalMesh::Edge_index;
 using CFace = CgalMesh::Face_index;
 // An AABB tree over a mesh's triangles (closest points, ray hits).
-using FaceTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<CgalMesh>>>;
+// The triangles are cached in the primitives: without that, every box a query reaches looks its
+// triangle up through the mesh (a third of the cost of a closest point).
+using FaceTree = CGAL::AABB_tree<CGAL::AABB_traits<
+    Kernel, CGAL::AABB_face_graph_triangle_primitive<CgalMesh, CGAL::Default, CGAL::Tag_true, CGAL::Tag_true>>>;
 
 // OpenMesh → CGAL, vertex i ↔ vertex i; polygons are triangulated.
 CgalMesh to_cgal(const SurfaceMesh& m) {
