@@ -113,7 +113,9 @@ std::vector<HexCollision> find_collisions(const HexMesh& mesh, std::size_t first
   std::vector<int> candidates;
   for (std::size_t n = first; n < mesh.hexes.size(); ++n) {
     candidates.clear();
-    tree.all_intersected_primitives(boxes[n].box, std::back_inserter(candidates));
+    // A Bbox_3 query: the tree compares plain doubles (with the Iso_cuboid_3 itself it ran the
+    // filtered predicates, and touching boxes of neighbouring hexes fell back to exact numbers).
+    tree.all_intersected_primitives(boxes[n].box.bbox(), std::back_inserter(candidates));
     const HexPoints x = hex_points(mesh, n);
     for (int m : candidates) {
       // Each pair once: a checked hex is paired with a later checked one or any unchecked one.
