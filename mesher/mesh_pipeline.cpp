@@ -339,10 +339,15 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   std::optional<MeshResult> valid;  // the latest mesh that passed its check
   double size = first;
   std::optional<std::pair<double, double>> last_volume, last_distance;  // (size, error) of the last inaccurate mesh
+  // Seconds of every size tried, and which try `valid` is from: the others go into the report as
+  // "retries" (the stages' seconds are those of the size kept).
+  double tried_seconds = 0, valid_seconds = 0;
   for (int attempt = 0; attempt <= 3; ++attempt) {
     if (attempt > 0 && front::estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
     std::string reason;
     double next = 0.7 * size;
+    const auto started = std::chrono::steady_clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
     try {
       // A retry says so in the progress line, which would otherwise just start over.
       const Progress retry_progress = [&](const std::string& stage, double fraction) {
@@ -350,6 +355,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       };
       valid = mesh_at_size(input, on_input, curves, options, size, name,
                            attempt > 0 && progress ? retry_progress : progress);
+      valid_seconds = elapsed();
+      tried_seconds += valid_seconds;
       const Accuracy a = accuracy(*valid);
       const bool volume_off = a.volume > kAccuracyLimit.volume, distance_off = a.distance > kAccuracyLimit.distance;
       if (!volume_off && !distance_off) break;
@@ -367,6 +374,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       last_volume = {size, a.volume};
       last_distance = {size, a.distance};
     } catch (const MeshingFailure& e) {
+      tried_seconds += elapsed();
       if (!valid && attempt == 3)
         throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
                                          first, size));
@@ -377,6 +385,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     size = next;
   }
   if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
+  if (tried_seconds > valid_seconds) valid->seconds.push_back({"retries", tried_seconds - valid_seconds});
   if (valid->size != first)
     valid->warnings.insert(valid->warnings.begin(),
                            fmt::format("{}: meshed at size {:.4g}: the default size {:.4g} was too coarse ({})", name,

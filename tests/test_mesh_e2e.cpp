@@ -492,6 +492,12 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   EXPECT_NE(r.err.find("too coarse"), std::string::npos) << r.err;
   // The default size is given up on its front, before any hex is made.
   EXPECT_NE(r.err.find("before any hex"), std::string::npos) << r.err;
+  // The report's stage seconds are the kept size's; the sizes given up are "retries".
+  EXPECT_GT(j["seconds"].value("retries", 0.0), 0.0) << j["seconds"];
+  double stages = 0;
+  for (const auto& [stage, seconds] : j["seconds"].items())
+    if (stage != "total") stages += seconds.get<double>();
+  EXPECT_LE(stages, j["seconds"]["total"].get<double>()) << j["seconds"];
   const Independent ind = check_file(out);
   expect_valid(ind);
   EXPECT_NEAR(ind.volume, std::abs(surface_volume(io::read_surface(input))), 0.01 * ind.volume);
