@@ -221,7 +221,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
     // there, so the mesh ends as far from the input as the front or farther (front → mesh: the
     // cone at h 0.4 0.064 → 0.071, the flange at 0.75 0.106 → 0.124, a gyroid 1.178 → 1.178,
     // OpenCASCADE's TR12J at 13.0 6.53 → 6.88). Such a size is given up here, not after the whole
-    // pipeline (TR12J: 22 s at 13.0, 161 s in all with two sizes given up).
+    // pipeline (which took 22 s on TR12J at 13.0 before its check failed).
     std::vector<Vec3> points;
     const front::Front outer = front::make_front(surface, points, &on_input);
     const double distance = front::two_sided_distance(front::front_quad_surface(outer, points), input, 0.1 * size);
@@ -339,7 +339,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   std::optional<MeshResult> valid;  // the latest mesh that passed its check
   double size = first;
   std::optional<std::pair<double, double>> last_volume, last_distance;  // (size, error) of the last inaccurate mesh
-  // Seconds of every size tried, and which try `valid` is from: the others go into the report as
+  // Seconds of every size tried and of the one `valid` is from: the others go into the report as
   // "retries" (the stages' seconds are those of the size kept).
   double tried_seconds = 0, valid_seconds = 0;
   for (int attempt = 0; attempt <= 3; ++attempt) {

@@ -50,10 +50,10 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
 /// A move is kept only if its phase's local objective improves and the minimum scaled Jacobian
 /// of the corners it moves does not drop (in the descent, at a free node, it may, but not below
 /// descent_floor nor the mesh's minimum when the descent starts), so the mesh's minimum scaled
-/// Jacobian can only rise, and no corner can invert (κ² is a barrier at det A → 0). A sliding node v is put back on its
-/// surface or curve by `project(v, p)` (e.g. the closest point on the input) at every trial, so
-/// it moves tangentially; `project` may be called from several threads at once. `progress(f)` is told
-/// the fraction f of the sweeps done after each sweep.
+/// Jacobian can only rise, and no corner can invert (κ² is a barrier at det A → 0). A sliding
+/// node v is put back on its surface or curve by `project(v, p)` (e.g. the closest point on the
+/// input) at every trial, so it moves tangentially; `project` may be called from several threads
+/// at once. `progress(f)` is told the fraction f of the sweeps done after each sweep.
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options = {},
                         const std::function<Vec3(int node, const Vec3& p)>& project = {},
                         const std::function<void(double)>& progress = {});
