@@ -41,31 +41,20 @@ Front make_front(const PreparedSurface& surface, std::vector<Vec3>& points, cons
 }
 
 SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points) {
-  SurfaceMesh m;
-  std::map<int, SurfaceMesh::VertexHandle> handle;
-  for (const auto& t : front.corners)
-    for (int v : t)
-      if (!handle.count(v)) handle[v] = m.add_vertex({points[v].x(), points[v].y(), points[v].z()});
-  for (const auto& t : front.corners) m.add_face(handle[t[0]], handle[t[1]], handle[t[2]]);
-  return m;
+  return triangle_surface(points, front.corners);
 }
 
 SurfaceMesh front_quad_surface(const Front& front, const std::vector<Vec3>& points) {
-  SurfaceMesh m;
-  std::map<int, SurfaceMesh::VertexHandle> handle;
-  const auto vertex = [&](int v) {
-    auto [it, inserted] = handle.try_emplace(v);
-    if (inserted) it->second = m.add_vertex({points[v].x(), points[v].y(), points[v].z()});
-    return it->second;
-  };
+  std::vector<std::array<int, 3>> triangles;
+  triangles.reserve(6 * front.corners.size());
   for (std::size_t t = 0; t < front.corners.size(); ++t)
     for (int k = 0; k < 3; ++k) {
-      const auto corner = vertex(front.corners[t][k]), mid = vertex(front.mids[t][k]),
-                 centre = vertex(front.centres[t]), previous_mid = vertex(front.mids[t][(k + 2) % 3]);
-      m.add_face(corner, mid, centre);
-      m.add_face(corner, centre, previous_mid);
+      const int corner = front.corners[t][k], mid = front.mids[t][k], centre = front.centres[t],
+                previous_mid = front.mids[t][(k + 2) % 3];
+      triangles.push_back({corner, mid, centre});
+      triangles.push_back({corner, centre, previous_mid});
     }
-  return m;
+  return triangle_surface(points, triangles);
 }
 
 namespace {

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -20,19 +19,13 @@ namespace plaster::mesher {
 namespace {
 // The boundary quads of a hex mesh as a triangle surface (each quad split along a diagonal).
 SurfaceMesh boundary_surface(const HexMesh& mesh) {
-  SurfaceMesh m;
-  std::map<int, SurfaceMesh::VertexHandle> handle;
-  const auto vertex = [&](int v) {
-    auto [it, inserted] = handle.try_emplace(v);
-    if (inserted) it->second = m.add_vertex({mesh.points[v].x(), mesh.points[v].y(), mesh.points[v].z()});
-    return it->second;
-  };
+  std::vector<std::array<int, 3>> triangles;
   for (const FaceUse& f : boundary_faces(mesh)) {
     const auto& q = f.oriented;
-    m.add_face(vertex(q[0]), vertex(q[1]), vertex(q[2]));
-    m.add_face(vertex(q[0]), vertex(q[2]), vertex(q[3]));
+    triangles.push_back({q[0], q[1], q[2]});
+    triangles.push_back({q[0], q[2], q[3]});
   }
-  return m;
+  return triangle_surface(mesh.points, triangles);
 }
 // Removes the points no hex uses and renumbers the hexes' nodes to match.
 void drop_unused_points(HexMesh& mesh) {

@@ -2,7 +2,8 @@ add_library(plaster_core
   hex_element.cpp
   hex_faces.cpp
   optimise.cpp
-  quality.cpp)
+  quality.cpp
+  surface_mesh.cpp)
 target_include_directories(plaster_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/plaster>)
 # OpenMP: the optimiser moves the nodes of one colour in parallel.

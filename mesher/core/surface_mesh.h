@@ -1,7 +1,12 @@
 // SurfaceMesh: the OpenMesh halfedge surface (double precision) passed between stages.
 #pragma once
 
+#include "mesher/core/hex_mesh.h"
+
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+
+#include <array>
+#include <vector>
 
 namespace plaster {
 
@@ -11,5 +16,9 @@ struct SurfaceTraits : OpenMesh::DefaultTraits {
 };
 /// Triangles and quads (OFF can hold both); halfedge connectivity from OpenMesh.
 using SurfaceMesh = OpenMesh::PolyMesh_ArrayKernelT<SurfaceTraits>;
+
+/// `triangles` (ids into `points`) as a surface mesh holding only the points they use, numbered in
+/// the order the triangles first reach them.
+SurfaceMesh triangle_surface(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
 
 }  // namespace plaster
