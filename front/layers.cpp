@@ -301,7 +301,14 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
       std::function<Vec3(int, const Vec3&)> project;
       if (before.hexes.empty() && input && curves)
         project = slide_on_input(points, out.on_feature, *input, *curves, surface.size, mobility);
-      optimise(layer, mobility, {}, project);
+      // Every local minimum is kept here (descent_floor 1): the layer is judged by its scaled
+      // Jacobian, and with the final optimiser's trade of good corners for κ the flange's first
+      // layer kept a hex at 0.0087 in a build without -march=native and was refused (0 layers,
+      // min 0.049, boundary 0.62% of the diagonal off; kept: 2 layers, min 0.300), while the
+      // fronts stopped a layer sooner on most models (a sphere 12 → 9).
+      OptimiseOptions smoothing;
+      smoothing.descent_floor = 1;
+      optimise(layer, mobility, smoothing, project);
       // The void fill splits the front's triangles at their mids and centres, so those go back
       // to the edge midpoints and centroids of the smoothed corners.
       for (std::size_t t = 0; t < c.front.corners.size(); ++t) {

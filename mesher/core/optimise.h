@@ -14,7 +14,7 @@ struct OptimiseOptions {
   int condition_sweeps = 8;     ///< passes of per-node condition-number descent
   int worst_sweeps = 8;         ///< passes raising the worst corners (local max–min ascent)
   double worst_target = 0.3;    ///< … at the nodes of hexes with scaled Jacobian below this
-  double descent_floor = 0.4;   ///< the descent may lower a free node's corners only down to this
+  double descent_floor = 0.4;   ///< the descent may lower a free node's corners down to this (≥ 1: never)
 };
 
 struct OptimiseResult {
