@@ -464,11 +464,12 @@ TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
   // the mesh written is valid and fills the plate.
   const auto [r, out, j] = run_mesh(test::source("models/plate.stl"), "-q", "plate_front");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // The layer that would cross the other side is refused — for its inverted hexes, its front
-  // or its overlapping hexes, whichever is checked first — and its overlaps are counted.
+  // The layer that would cross the other side is refused — for its inverted or flat hexes (what
+  // its smoothing could not untangle), its front or its overlapping hexes, whichever is checked
+  // first — and its overlaps are counted.
   const std::string stop = j["front"]["stop_reason"].get<std::string>();
   EXPECT_TRUE(stop.find("collide") != std::string::npos || stop.find("overlap") != std::string::npos ||
-              stop.find("inverted") != std::string::npos)
+              stop.find("inverted") != std::string::npos || stop.find("scaled Jacobian") != std::string::npos)
       << j["front"];
   EXPECT_LE(j["front"]["layers"].get<int>(), 2) << j["front"];
   EXPECT_GT(j["front"]["collisions"].get<int>(), 100) << j["front"];

@@ -102,6 +102,29 @@ TEST(Optimise, ImprovesAJitteredGridWithoutLoweringItsMinimum) {
     }
 }
 
+TEST(Optimise, UntanglesNodesPushedThroughTheirNeighbours) {
+  // Interior nodes of a grid moved 1.1–1.4 edges, some towards each other: every hex
+  // around them has inverted corners. The worst corners are raised through zero only if an
+  // inverted neighbourhood's minimum is the true one (before, the scan stopped at its first
+  // inverted corner, and 8 of these hexes stayed inverted).
+  HexMesh m = test::grid_mesh(6, 6, 6);
+  const std::vector<char> mobility = box_mobility(m, false);
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> length(1.1, 1.4);
+  std::uniform_int_distribution<int> axis(0, 2);
+  for (std::size_t v = 0; v < m.points.size(); v += 5) {
+    const Vec3 p = m.points[v];
+    if (!((p.array() > 0).all() && (p.array() < 6).all())) continue;
+    m.points[v] += length(rng) * (axis(rng) == 0 ? Vec3(1, 0, 0) : axis(rng) == 1 ? Vec3(0, -1, 0) : Vec3(0, 0, 1));
+  }
+  const QualitySummary q0 = summarize_quality(m);
+  ASSERT_GT(q0.inverted, 20u);
+  optimise(m, mobility);
+  const QualitySummary q1 = summarize_quality(m);
+  EXPECT_EQ(q1.inverted, 0u) << "of " << q0.inverted << ", min " << q1.min_scaled_jacobian;
+  EXPECT_GT(q1.min_scaled_jacobian, 0.3);
+}
+
 TEST(Optimise, TheDescentTradesGoodCornersForAllTheRest) {
   // Σκ² descent alone, once keeping every node's local minimum scaled Jacobian (floor above 1)
   // and once letting free nodes lower theirs down to the default floor: the second goes further
@@ -109,7 +132,7 @@ TEST(Optimise, TheDescentTradesGoodCornersForAllTheRest) {
   const HexMesh start = jittered_grid();
   const std::vector<char> mobility = box_mobility(start, false);
   OptimiseOptions descent;
-  descent.smoothing_sweeps = descent.worst_sweeps = 0;
+  descent.untangle_sweeps = descent.smoothing_sweeps = descent.worst_sweeps = 0;
   HexMesh strict = start, traded = start;
   OptimiseOptions keep_minima = descent;
   keep_minima.descent_floor = 2;

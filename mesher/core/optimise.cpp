@@ -55,7 +55,11 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
       const double lengths = std::sqrt(la * lb * ld);
       const double sj = lengths > 0 ? std::clamp(det / lengths, -1.0, 1.0) : 0.0;
       q.min_sj = std::min(q.min_sj, sj);
-      if (!(det > 0) || sj < reject_below) return rejected();
+      if (sj < reject_below) return rejected();
+      if (!(det > 0)) {  // inverted: no finite κ, but the scan goes on for the true minimum (untangling)
+        q.kappa = q.kappa2 = std::numeric_limits<double>::infinity();
+        continue;
+      }
       const double a2 = la + lb + ld, i2 = (bd.squaredNorm() + da.squaredNorm() + ab.squaredNorm()) / (det * det);
       q.kappa += std::sqrt(a2 * i2);
       q.kappa2 += a2 * i2;
@@ -72,6 +76,21 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
     }
   }
   return q;
+}
+
+double inversion_shortfall(const HexMesh& mesh, const std::vector<int>& hexes, int v, double volume) {
+  double sum = 0;
+  for (int c : hexes) {
+    const Hex& h = mesh.hexes[c];
+    const int local = static_cast<int>(std::find(h.begin(), h.end(), v) - h.begin());
+    for (const MovingCorner& m : kMovingCorners[local]) {
+      const auto& nb = kHexCornerNeighbours[m.corner];
+      const Vec3& o = mesh.points[h[m.corner]];
+      const double det = (mesh.points[h[nb[0]]] - o).dot((mesh.points[h[nb[1]]] - o).cross(mesh.points[h[nb[2]]] - o));
+      if (det < volume) sum += (volume - det) * (volume - det);
+    }
+  }
+  return sum;
 }
 
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options,
@@ -133,8 +152,8 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
       by_colour[k].push_back(static_cast<int>(v));
     }
   }
-  const int total_sweeps =
-      std::max(1, options.smoothing_sweeps + options.condition_sweeps + options.worst_sweeps);
+  const int total_sweeps = std::max(1, (before.inverted > 0 ? options.untangle_sweeps : 0) + options.smoothing_sweeps +
+                                             options.condition_sweeps + options.worst_sweeps);
   int sweeps_done = 0;
   const auto run_sweeps = [&](int sweeps, double active_below, const auto& try_move) {
     std::vector<char> active = initial_active(active_below);
@@ -168,6 +187,37 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     for (int n : neighbours[v]) edge += (mesh.points[n] - mesh.points[v]).norm();
     return edge / static_cast<double>(neighbours[v].size());
   };
+  // Phase 0, only for a tangled mesh: at the nodes of inverted corners, descent of their
+  // inversion_shortfall from a tenth of the cubed local edge length (central-difference gradient;
+  // first step half that edge, halved 6 times). A sum, unlike the minimum phase 2 raises, moves
+  // on where one corner is held by another node; the mesh's minimum still never drops.
+  if (before.inverted > 0) {
+    const double mesh_min = before.min_scaled_jacobian;
+    run_sweeps(options.untangle_sweeps, std::numeric_limits<double>::min(), [&](int v) {
+      if (node_quality(mesh, hexes_of[v], v).min_sj > 0) return false;
+      const double edge = mean_edge(v), h = 1e-4 * edge, volume = 0.1 * edge * edge * edge;
+      const auto shortfall = [&] { return inversion_shortfall(mesh, hexes_of[v], v, volume); };
+      const double old = shortfall();
+      const Vec3 start = mesh.points[v];
+      Vec3 g;
+      for (int a = 0; a < 3; ++a) {
+        place(v, start + h * Vec3::Unit(a));
+        const double up = shortfall();
+        place(v, start - h * Vec3::Unit(a));
+        g(a) = (up - shortfall()) / (2 * h);
+      }
+      mesh.points[v] = start;
+      if (!(g.squaredNorm() > 0)) return false;
+      const Vec3 direction = -g.normalized();
+      double step = 0.5 * edge;
+      for (int k = 0; k < 7; ++k, step *= 0.5) {
+        place(v, start + step * direction);
+        if (shortfall() < old && node_quality(mesh, hexes_of[v], v).min_sj >= mesh_min) return true;
+      }
+      mesh.points[v] = start;
+      return false;
+    });
+  }
   // Phase 1: smart Laplacian smoothing towards the hex-edge neighbours' centroid.
   run_sweeps(options.smoothing_sweeps, 0.7, [&](int v) {
     const NodeQuality old = node_quality(mesh, hexes_of[v], v);

@@ -10,6 +10,7 @@
 namespace plaster {
 
 struct OptimiseOptions {
+  int untangle_sweeps = 20;     ///< passes freeing inverted corners (only when there are any)
   int smoothing_sweeps = 4;     ///< Gauss–Seidel passes of smart Laplacian smoothing
   int condition_sweeps = 8;     ///< passes of per-node condition-number descent
   int worst_sweeps = 8;         ///< passes raising the worst corners (local max–min ascent)
@@ -34,8 +35,9 @@ enum NodeMobility : char {
 /// an edge neighbour of) in each of `hexes` (those holding v): their minimum scaled Jacobian, Σκ
 /// and Σκ², and with `gradient` ∂(Σκ²)/∂x_v, from ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for
 /// A = [x_j−x_i, x_k−x_i, x_l−x_i], computed from the cross products of A's columns (adj A) without
-/// inverting A. An inverted corner, or one below `reject_below` scaled Jacobian (for a trial
-/// position), ends the scan with infinite sums.
+/// inverting A. An inverted corner makes the sums infinite, but the scan goes on, so min_sj is the
+/// true minimum (what untangling raises); one below `reject_below` scaled Jacobian (for a trial
+/// position) ends the scan, with infinite sums and min_sj below reject_below.
 struct NodeQuality {
   double min_sj = std::numeric_limits<double>::infinity();
   double kappa = 0, kappa2 = 0;
@@ -43,7 +45,15 @@ struct NodeQuality {
 NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr,
                          double reject_below = -std::numeric_limits<double>::infinity());
 
-/// Improves node positions in three phases: smart Laplacian smoothing (towards the centroid of
+/// Σ max(0, volume − det A)² over the corners whose Jacobian moves with node v (see node_quality):
+/// how far they are from the positive `volume`, what untangling lowers. Unlike a scaled Jacobian,
+/// det A has a gradient at a perfectly inverted corner (scaled Jacobian −1, a stationary point of
+/// every scale-invariant measure).
+double inversion_shortfall(const HexMesh& mesh, const std::vector<int>& hexes, int v, double volume);
+
+/// Improves node positions: in a tangled mesh first untangling (at the nodes of inverted corners,
+/// descent of inversion_shortfall to a tenth of the cubed local edge length), then three phases:
+/// smart Laplacian smoothing (towards the centroid of
 /// the hex-edge neighbours, steps 1, ½, ¼); raising the worst corners (nodes of hexes below
 /// worst_target step along the gradient of their local minimum scaled Jacobian); then per-node
 /// descent of Σ κ² over the corners the node takes part in (analytic gradient, backtracking).
