@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -318,16 +319,25 @@ Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& option
       }
     }
     const QualitySummary q = summarize_quality(layer);
-    c.mesh.points = std::move(layer.points);
-    c.mesh.hexes.insert(c.mesh.hexes.end(), layer.hexes.begin(), layer.hexes.end());
+    // Where the layer's worst hex is, for a user looking for the detail that stopped it.
+    const auto worst_at = [&layer] {
+      std::size_t worst = 0;
+      double lowest = std::numeric_limits<double>::infinity();
+      for (std::size_t h = 0; h < layer.hexes.size(); ++h)
+        if (const double sj = hex_scaled_jacobian(hex_points(layer, h)); sj < lowest) lowest = sj, worst = h;
+      const Vec3 at = hex_centre(hex_points(layer, worst));
+      return fmt::format("near ({:.4g}, {:.4g}, {:.4g})", at.x(), at.y(), at.z());
+    };
     if (q.inverted)
-      c.problem = std::to_string(q.inverted) + " hexes of the layer would be inverted";
+      c.problem = fmt::format("{} hexes of the layer would be inverted, the worst {}", q.inverted, worst_at());
     else if (q.min_scaled_jacobian < min_scaled_jacobian)
-      c.problem = fmt::format("a hex of the layer would have scaled Jacobian {:.3g}, below {:g}", q.min_scaled_jacobian,
-                              min_scaled_jacobian);
+      c.problem = fmt::format("a hex of the layer would have scaled Jacobian {:.3g}, below {:g}, {}",
+                              q.min_scaled_jacobian, min_scaled_jacobian, worst_at());
     else if (automatic && q.mean_scaled_jacobian < min_mean_scaled_jacobian)
       c.problem = fmt::format("the layer's mean scaled Jacobian would be {:.3f}, below {}: no better than "
                               "the hexes it would replace", q.mean_scaled_jacobian, min_mean_scaled_jacobian);
+    c.mesh.points = std::move(layer.points);
+    c.mesh.hexes.insert(c.mesh.hexes.end(), layer.hexes.begin(), layer.hexes.end());
     const SurfaceMesh inner = front_surface(c.front, c.mesh.points), outer = front_surface(from, c.mesh.points);
     if (c.problem.empty() && count_self_intersections(inner) > 0)
       c.problem = "the fronts would collide (the new front self-intersects)";

@@ -234,6 +234,9 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   if (options.shell_only && built == 0)
     throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
                                      "fills the whole part", name, layers.stop_reason));
+  if (built == 0 && options.layers.max_layers < 0)  // with --layers N the warning above says it
+    base.warnings.push_back(fmt::format("{}: no hex layer follows the surface, every hex is a split "
+                                        "tetrahedron: {}", name, layers.stop_reason));
 
   Raised r = fill_and_raise(base, layers, on_input, curves, options, name, clock, progress, "");
   // Where the fronts came close, the core between them is a thin sheet or tube of tets whose

@@ -597,6 +597,13 @@ TEST(MeshCommand, FewerLayersThanAskedForAreAWarningWithTheReason) {
   EXPECT_TRUE(std::regex_search(r.err, warning)) << r.err;
   EXPECT_TRUE(std::regex_search(j["warnings"].dump(), warning)) << j["warnings"].dump();
   expect_valid(check_file(out));
+  // With the count automatic, a part left without any layer is a warning naming where the first failed.
+  const auto [automatic, automatic_out, automatic_json] =
+      run_mesh(test::source("models/wedge.stl"), "--size 1", "wedge_automatic");
+  ASSERT_EQ(automatic.exit_code, 0) << automatic.err;
+  EXPECT_TRUE(std::regex_search(automatic.err, std::regex("no hex layer follows the surface, every hex is a split "
+                                                          "tetrahedron: .* near \\([-0-9.e]+, [-0-9.e]+, [-0-9.e]+\\)")))
+      << automatic.err;
   // Layers that all fit say nothing.
   const auto fits = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
                                       " --size 1.2 --layers 2 -o " + test::scratch("sphere_layers.vtu").string());
@@ -610,7 +617,8 @@ TEST(MeshCommand, AShellWithoutAnyLayerIsAnErrorNotAnEmptyFile) {
   const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/wedge.stl") +
                                    " --size 1 --shell-only -q -o " + out.string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex("no hex layer could be added \\([0-9]+ hexes of the layer would be inverted\\)")))
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("no hex layer could be added \\([0-9]+ hexes of the layer would be "
+                                                  "inverted, the worst near \\([-0-9.e, ]+\\)\\)")))
       << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
