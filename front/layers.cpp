@@ -260,10 +260,11 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
   return inner;
 }
 
-Layers plaster_layers(const PreparedSurface& surface, const LayerOptions& options, const SurfaceProjector* input,
-                      const FeatureCurves* curves) {
+Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<Vec3> points, const LayerOptions& options,
+                      const SurfaceProjector* input, const FeatureCurves* curves) {
   Layers out;
-  out.fronts.push_back(make_front(surface, out.mesh.points, input));
+  out.mesh.points = std::move(points);
+  out.fronts.push_back(std::move(outer));
   out.surface_nodes = out.mesh.points.size();
   out.on_feature.assign(out.surface_nodes, 0);
   {

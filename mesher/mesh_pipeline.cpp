@@ -208,6 +208,8 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   for (char f : surface.feature_edge) base.surface_features += f;
   base.input_volume = surface.volume;
   base.bounding_diagonal = front::bounding_diagonal(input);
+  std::vector<Vec3> points;
+  front::Front outer = front::make_front(surface, points, &on_input);
   if (!(options.surface.size > 0)) {
     // A default size too coarse for a detail shows on the front, before any hex: the mesh's
     // boundary faces are the front's quads, their nodes on the input, and sliding keeps them
@@ -215,8 +217,6 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
     // cone at h 0.4 0.064 → 0.071, the flange at 0.75 0.106 → 0.124, a gyroid 1.178 → 1.178,
     // OpenCASCADE's TR12J at 13.0 6.53 → 6.88). Such a size is given up here, not after the whole
     // pipeline (which took 22 s on TR12J at 13.0 before its check failed).
-    std::vector<Vec3> points;
-    const front::Front outer = front::make_front(surface, points, &on_input);
     const double distance = front::two_sided_distance(front::front_quad_surface(outer, points), input, 0.1 * size);
     const double tolerance = boundary_tolerance(base.bounding_diagonal, size);
     if (distance > tolerance)
@@ -226,7 +226,8 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   }
 
   clock.start("layers");
-  const front::Layers layers = front::plaster_layers(surface, options.layers, &on_input, &curves);
+  const front::Layers layers =
+      front::plaster_layers(surface, std::move(outer), std::move(points), options.layers, &on_input, &curves);
   const std::size_t built = layers.hexes_per_layer.size();
   if (options.layers.max_layers > static_cast<int>(built))
     base.warnings.push_back(fmt::format("{}: {} of the {} layers asked for (--layers) were added; layer {}: {}", name,

@@ -26,8 +26,10 @@ TEST(Layers, TheFirstKLayersAreTheLayersOfAFrontStoppedAfterK) {
   front::LayerOptions three, two;
   three.max_layers = 3;
   two.max_layers = 2;
-  const front::Layers all = front::plaster_layers(surface, three);
-  const front::Layers stopped = front::plaster_layers(surface, two);
+  std::vector<Vec3> points;
+  const front::Front outer = front::make_front(surface, points);
+  const front::Layers all = front::plaster_layers(surface, outer, points, three);
+  const front::Layers stopped = front::plaster_layers(surface, outer, points, two);
   ASSERT_EQ(all.hexes_per_layer.size(), 3u);
   ASSERT_EQ(all.fronts.size(), 4u);  // the surface's front and one per layer
 
