@@ -103,10 +103,9 @@ TEST(Optimise, ImprovesAJitteredGridWithoutLoweringItsMinimum) {
 }
 
 TEST(Optimise, UntanglesNodesPushedThroughTheirNeighbours) {
-  // Interior nodes of a grid moved 1.1–1.4 edges, some towards each other: every hex
-  // around them has inverted corners. The worst corners are raised through zero only if an
-  // inverted neighbourhood's minimum is the true one (before, the scan stopped at its first
-  // inverted corner, and 8 of these hexes stayed inverted).
+  // Every fifth interior node of a grid pushed 1.1–1.4 edges along an axis, past its neighbour:
+  // the hexes around it invert, some corners to scaled Jacobian −1. Raising the local minimum
+  // alone (the optimiser before its untangling phase) left 5 of the 96 inverted, min −0.76.
   HexMesh m = test::grid_mesh(6, 6, 6);
   const std::vector<char> mobility = box_mobility(m, false);
   std::mt19937 rng(13);

@@ -1,4 +1,4 @@
-// Mesh optimisation: smart smoothing of free nodes that never lowers the minimum scaled Jacobian.
+// Mesh optimisation: untangling, then smoothing of free nodes that never lowers the minimum scaled Jacobian.
 #pragma once
 
 #include "mesher/core/hex_mesh.h"
@@ -53,10 +53,10 @@ double inversion_shortfall(const HexMesh& mesh, const std::vector<int>& hexes, i
 
 /// Improves node positions: in a tangled mesh first untangling (at the nodes of inverted corners,
 /// descent of inversion_shortfall to a tenth of the cubed local edge length), then three phases:
-/// smart Laplacian smoothing (towards the centroid of
-/// the hex-edge neighbours, steps 1, ½, ¼); raising the worst corners (nodes of hexes below
-/// worst_target step along the gradient of their local minimum scaled Jacobian); then per-node
-/// descent of Σ κ² over the corners the node takes part in (analytic gradient, backtracking).
+/// smart Laplacian smoothing (towards the centroid of the hex-edge neighbours, steps 1, ½, ¼);
+/// raising the worst corners (nodes of hexes below worst_target step along the gradient of their
+/// local minimum scaled Jacobian); then per-node descent of Σ κ² over the corners the node takes
+/// part in (analytic gradient, backtracking).
 /// A move is kept only if its phase's local objective improves and the minimum scaled Jacobian
 /// of the corners it moves does not drop (in the descent, at a free node, it may, but not below
 /// descent_floor nor the mesh's minimum when the descent starts), so the mesh's minimum scaled
