@@ -260,6 +260,17 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
   return inner;
 }
 
+double sharpest_face_angle(const Front& front, const std::vector<Vec3>& points, int node) {
+  std::vector<Vec3> normals;
+  for (const auto& k : front.corners)
+    if (std::find(k.begin(), k.end(), node) != k.end())
+      normals.push_back((points[k[1]] - points[k[0]]).cross(points[k[2]] - points[k[0]]).normalized());
+  double least_cosine = 1;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    for (std::size_t j = i + 1; j < normals.size(); ++j) least_cosine = std::min(least_cosine, normals[i].dot(normals[j]));
+  return 180.0 - std::acos(std::clamp(least_cosine, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
 Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<Vec3> points, const LayerOptions& options,
                       const SurfaceProjector* input, const FeatureCurves* curves) {
   Layers out;
@@ -320,14 +331,20 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
       }
     }
     const QualitySummary q = summarize_quality(layer);
-    // Where the layer's worst hex is, for a user looking for the detail that stopped it.
-    const auto worst_at = [&layer] {
+    // Where the layer's worst hex is, for a user looking for the detail that stopped it, and how
+    // sharply the front's faces meet at its front corner (node 0): faces nearly back to back, at a
+    // sharp edge or looking to both sides of a plane, leave no offset that keeps them all positive.
+    const auto worst_at = [&layer, &from] {
       std::size_t worst = 0;
       double lowest = std::numeric_limits<double>::infinity();
       for (std::size_t h = 0; h < layer.hexes.size(); ++h)
         if (const double sj = hex_scaled_jacobian(hex_points(layer, h)); sj < lowest) lowest = sj, worst = h;
       const Vec3 at = hex_centre(hex_points(layer, worst));
-      return fmt::format("near ({:.4g}, {:.4g}, {:.4g})", at.x(), at.y(), at.z());
+      std::string where = fmt::format("near ({:.4g}, {:.4g}, {:.4g})", at.x(), at.y(), at.z());
+      if (const double angle = sharpest_face_angle(from, layer.points, layer.hexes[worst][0]); angle < 30)
+        where += fmt::format(", where two of the front's faces meet at {:.0f}° (nearly back to back: no inward "
+                             "offset keeps both)", angle);
+      return where;
     };
     if (q.inverted)
       c.problem = fmt::format("{} hexes of the layer would be inverted, the worst {}", q.inverted, worst_at());

@@ -89,6 +89,11 @@ SurfaceMesh front_surface(const Front& front, const std::vector<Vec3>& points);
 /// each as two triangles over `points`: the surface the mesh's boundary faces take from it.
 SurfaceMesh front_quad_surface(const Front& front, const std::vector<Vec3>& points);
 
+/// The sharpest angle, in degrees, at which two of the front's triangles around corner `node`
+/// meet: 180° minus the largest angle between their normals (180 on a flat patch, 90 at a cube's
+/// edge, 0 where two faces lie back to back).
+double sharpest_face_angle(const Front& front, const std::vector<Vec3>& points, int node);
+
 /// Advances layers while each new layer is valid: all its hexes positive with min scaled
 /// Jacobian ≥ options.min_scaled_jacobian (and, automatic mode, mean ≥ min_mean_scaled_jacobian;
 /// the first layer: the first_ thresholds), none overlapping an older hex it shares no node with,

@@ -1,4 +1,5 @@
-// Hex layers: the first k of a front's layers are the layers of a front stopped after k.
+// Hex layers: the first k of a front's layers are the layers of a front stopped after k; how
+// sharply the front's faces meet at a node.
 #include "front/layers.h"
 
 #include "front/prepare_surface.h"
@@ -51,4 +52,26 @@ TEST(Layers, TheFirstKLayersAreTheLayersOfAFrontStoppedAfterK) {
   EXPECT_EQ(none.mesh.points.size(), all.surface_nodes);
   ASSERT_EQ(none.fronts.size(), 1u);
   expect_same_fronts(none.fronts[0], all.fronts[0]);
+}
+
+TEST(Layers, SharpestFaceAngleIsTheEdgeAngleAtANode) {
+  // The wedge's long edge has a 15° dihedral angle (models/src/wedge.geo); at a node inside it
+  // the sharpest pair of faces meets at 15°, inside its rectangular side faces at 180°, and on
+  // an edge between two side faces at 90° (the prism's end faces are normal to its sides).
+  front::SurfaceOptions s;
+  s.size = 1;
+  const front::PreparedSurface surface =
+      front::prepare_surface(io::read_surface(test::source("models/wedge.stl")), s, "wedge");
+  std::vector<Vec3> points;
+  const front::Front f = front::make_front(surface, points);
+  const auto nearest_corner = [&](const Vec3& p) {
+    int best = f.corners[0][0];
+    for (const auto& k : f.corners)
+      for (int v : k)
+        if ((points[v] - p).norm() < (points[best] - p).norm()) best = v;
+    return best;
+  };
+  EXPECT_NEAR(front::sharpest_face_angle(f, points, nearest_corner({0, 0, 5})), 15.0, 0.5);
+  EXPECT_NEAR(front::sharpest_face_angle(f, points, nearest_corner({10, 0, 5})), 180.0, 1e-6);
+  EXPECT_NEAR(front::sharpest_face_angle(f, points, nearest_corner({20, 2.68, 0})), 90.0, 0.5);
 }
