@@ -35,7 +35,7 @@ const std::array<std::array<MovingCorner, 4>, 8> kMovingCorners = [] {
 }  // namespace
 
 NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient,
-                         double reject_below) {
+                         double reject_below, double untangled_volume) {
   NodeQuality q;
   const auto rejected = [&q] {
     q.kappa = q.kappa2 = std::numeric_limits<double>::infinity();
@@ -51,6 +51,8 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
       const Vec3 a = mesh.points[h[nb[0]]] - o, b = mesh.points[h[nb[1]]] - o, d = mesh.points[h[nb[2]]] - o;
       const Vec3 bd = b.cross(d), da = d.cross(a), ab = a.cross(b);  // rows of adj A
       const double det = a.dot(bd);
+      if (untangled_volume > 0 && det < untangled_volume)
+        q.shortfall += (untangled_volume - det) * (untangled_volume - det);
       const double la = a.squaredNorm(), lb = b.squaredNorm(), ld = d.squaredNorm();
       const double lengths = std::sqrt(la * lb * ld);
       const double sj = lengths > 0 ? std::clamp(det / lengths, -1.0, 1.0) : 0.0;
@@ -76,21 +78,6 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
     }
   }
   return q;
-}
-
-double inversion_shortfall(const HexMesh& mesh, const std::vector<int>& hexes, int v, double volume) {
-  double sum = 0;
-  for (int c : hexes) {
-    const Hex& h = mesh.hexes[c];
-    const int local = static_cast<int>(std::find(h.begin(), h.end(), v) - h.begin());
-    for (const MovingCorner& m : kMovingCorners[local]) {
-      const auto& nb = kHexCornerNeighbours[m.corner];
-      const Vec3& o = mesh.points[h[m.corner]];
-      const double det = (mesh.points[h[nb[0]]] - o).dot((mesh.points[h[nb[1]]] - o).cross(mesh.points[h[nb[2]]] - o));
-      if (det < volume) sum += (volume - det) * (volume - det);
-    }
-  }
-  return sum;
 }
 
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options,
@@ -188,23 +175,25 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     return edge / static_cast<double>(neighbours[v].size());
   };
   // Phase 0, only for a tangled mesh: at the nodes of inverted corners, descent of their
-  // inversion_shortfall from a tenth of the cubed local edge length (central-difference gradient;
-  // first step half that edge, halved 6 times). A sum, unlike the minimum phase 2 raises, moves
-  // on where one corner is held by another node; the mesh's minimum still never drops.
+  // shortfall from a tenth of the cubed local edge length (central-difference gradient; first
+  // step half that edge, halved 6 times). A sum, unlike the minimum phase 2 raises, moves on
+  // where one corner is held by another node; the mesh's minimum still never drops.
   if (before.inverted > 0) {
     const double mesh_min = before.min_scaled_jacobian;
     run_sweeps(options.untangle_sweeps, std::numeric_limits<double>::min(), [&](int v) {
-      if (node_quality(mesh, hexes_of[v], v).min_sj > 0) return false;
       const double edge = mean_edge(v), h = 1e-4 * edge, volume = 0.1 * edge * edge * edge;
-      const auto shortfall = [&] { return inversion_shortfall(mesh, hexes_of[v], v, volume); };
-      const double old = shortfall();
+      const auto quality = [&] {
+        return node_quality(mesh, hexes_of[v], v, nullptr, -std::numeric_limits<double>::infinity(), volume);
+      };
+      const NodeQuality old = quality();
+      if (old.min_sj > 0) return false;
       const Vec3 start = mesh.points[v];
       Vec3 g;
       for (int a = 0; a < 3; ++a) {
         place(v, start + h * Vec3::Unit(a));
-        const double up = shortfall();
+        const double up = quality().shortfall;
         place(v, start - h * Vec3::Unit(a));
-        g(a) = (up - shortfall()) / (2 * h);
+        g(a) = (up - quality().shortfall) / (2 * h);
       }
       mesh.points[v] = start;
       if (!(g.squaredNorm() > 0)) return false;
@@ -212,7 +201,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
       double step = 0.5 * edge;
       for (int k = 0; k < 7; ++k, step *= 0.5) {
         place(v, start + step * direction);
-        if (shortfall() < old && node_quality(mesh, hexes_of[v], v).min_sj >= mesh_min) return true;
+        if (const NodeQuality q = quality(); q.shortfall < old.shortfall && q.min_sj >= mesh_min) return true;
       }
       mesh.points[v] = start;
       return false;

@@ -37,22 +37,22 @@ enum NodeMobility : char {
 /// A = [x_j−x_i, x_k−x_i, x_l−x_i], computed from the cross products of A's columns (adj A) without
 /// inverting A. An inverted corner makes the sums infinite, but the scan goes on, so min_sj is the
 /// true minimum (what untangling raises); one below `reject_below` scaled Jacobian (for a trial
-/// position) ends the scan, with infinite sums and min_sj below reject_below.
+/// position) ends the scan, with infinite sums and min_sj below reject_below. With a positive
+/// `untangled_volume`, `shortfall` is Σ max(0, untangled_volume − det A)² over the corners scanned
+/// (else 0): how far they are from a positive volume, what untangling lowers (det A, unlike a
+/// scaled Jacobian, has a gradient at a perfectly inverted corner: scaled Jacobian −1 is a
+/// stationary point of every scale-invariant measure).
 struct NodeQuality {
   double min_sj = std::numeric_limits<double>::infinity();
   double kappa = 0, kappa2 = 0;
+  double shortfall = 0;
 };
 NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr,
-                         double reject_below = -std::numeric_limits<double>::infinity());
-
-/// Σ max(0, volume − det A)² over the corners whose Jacobian moves with node v (see node_quality):
-/// how far they are from the positive `volume`, what untangling lowers. Unlike a scaled Jacobian,
-/// det A has a gradient at a perfectly inverted corner (scaled Jacobian −1, a stationary point of
-/// every scale-invariant measure).
-double inversion_shortfall(const HexMesh& mesh, const std::vector<int>& hexes, int v, double volume);
+                         double reject_below = -std::numeric_limits<double>::infinity(),
+                         double untangled_volume = 0);
 
 /// Improves node positions: in a tangled mesh first untangling (at the nodes of inverted corners,
-/// descent of inversion_shortfall to a tenth of the cubed local edge length), then three phases:
+/// descent of node_quality's shortfall from a tenth of the cubed local edge length), then three phases:
 /// smart Laplacian smoothing (towards the centroid of the hex-edge neighbours, steps 1, ½, ¼);
 /// raising the worst corners (nodes of hexes below worst_target step along the gradient of their
 /// local minimum scaled Jacobian); then per-node descent of Σ κ² over the corners the node takes
