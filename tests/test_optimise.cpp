@@ -124,6 +124,43 @@ TEST(Optimise, UntanglesNodesPushedThroughTheirNeighbours) {
   EXPECT_GT(q1.min_scaled_jacobian, 0.3);
 }
 
+TEST(Optimise, RaisingTheWorstCornersMakesNoConditionNumberAboveItsBound) {
+  // Raising the worst corners alone, to a target most hexes miss, on a jittered grid squashed to
+  // a tenth of its height (hexes as flat as those next to details below h): without a bound it
+  // lifts the minimum but makes corners of far higher κ (a scaled Jacobian sees angles, not
+  // lengths); bounded by the worst κ of the start, it still lifts the minimum and makes none.
+  HexMesh start = test::grid_mesh(6, 6, 6);
+  const std::vector<char> mobility = box_mobility(start, false);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (Vec3& p : start.points) {
+    if ((p.array() > 0).all() && (p.array() < 6).all()) p += Vec3(jitter(rng), jitter(rng), jitter(rng));
+    p.z() *= 0.1;
+  }
+  const QualitySummary q0 = summarize_quality(start);
+  ASSERT_EQ(q0.inverted, 0u);
+  OptimiseOptions raise;
+  raise.untangle_sweeps = raise.smoothing_sweeps = raise.condition_sweeps = 0;
+  raise.worst_sweeps = 16;
+  raise.worst_target = 0.9;
+  const auto max_kappa = [](const HexMesh& m) {  // from quality.h, not node_quality
+    double worst = 0;
+    for (std::size_t c = 0; c < m.hexes.size(); ++c)
+      for (int k = 0; k < 8; ++k) worst = std::max(worst, corner_condition_number(corner_jacobian(hex_points(m, c), k)));
+    return worst;
+  };
+  HexMesh unbounded = start, bounded = start;
+  optimise(unbounded, mobility, raise);
+  OptimiseOptions bound = raise;
+  bound.worst_max_kappa = max_kappa(start);  // 87
+  optimise(bounded, mobility, bound);
+  EXPECT_GT(summarize_quality(unbounded).min_scaled_jacobian, q0.min_scaled_jacobian + 0.05);  // 0.031 → 0.141
+  EXPECT_GT(max_kappa(unbounded), 1.5 * bound.worst_max_kappa);                                // 155
+  EXPECT_GT(summarize_quality(bounded).min_scaled_jacobian, q0.min_scaled_jacobian + 0.05)
+      << q0.min_scaled_jacobian << " → " << summarize_quality(bounded).min_scaled_jacobian;
+  EXPECT_LE(max_kappa(bounded), bound.worst_max_kappa * (1 + 1e-12));
+}
+
 TEST(Optimise, TheDescentTradesGoodCornersForAllTheRest) {
   // Σκ² descent alone, once keeping every node's local minimum scaled Jacobian (floor above 1)
   // and once letting free nodes lower theirs down to the default floor: the second goes further

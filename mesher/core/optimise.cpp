@@ -38,7 +38,7 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
                          double reject_below, double untangled_volume) {
   NodeQuality q;
   const auto rejected = [&q] {
-    q.kappa = q.kappa2 = std::numeric_limits<double>::infinity();
+    q.kappa = q.kappa2 = q.max_kappa = std::numeric_limits<double>::infinity();
     return q;
   };
   if (gradient) gradient->setZero();
@@ -59,12 +59,14 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
       q.min_sj = std::min(q.min_sj, sj);
       if (sj < reject_below) return rejected();
       if (!(det > 0)) {  // inverted: no finite κ, but the scan goes on for the true minimum (untangling)
-        q.kappa = q.kappa2 = std::numeric_limits<double>::infinity();
+        q.kappa = q.kappa2 = q.max_kappa = std::numeric_limits<double>::infinity();
         continue;
       }
       const double a2 = la + lb + ld, i2 = (bd.squaredNorm() + da.squaredNorm() + ab.squaredNorm()) / (det * det);
-      q.kappa += std::sqrt(a2 * i2);
+      const double kappa = std::sqrt(a2 * i2);
+      q.kappa += kappa;
       q.kappa2 += a2 * i2;
+      q.max_kappa = std::max(q.max_kappa, kappa);
       if (!gradient) continue;
       // Only one column of ∂κ²/∂A is needed (the own corner: minus their sum), so A⁻ᵀA⁻¹A⁻ᵀ is
       // applied to a vector: A⁻¹ has rows bd, da, ab over det, A⁻ᵀ those as columns.
@@ -224,7 +226,8 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   });
   // Phase 2: raise the worst corners. Around the nodes of hexes below worst_target, step along the
   // central-difference gradient of the local minimum scaled Jacobian (the worst corner's, where
-  // one corner is the minimum); a step is kept only if that minimum rises.
+  // one corner is the minimum); a step is kept only if that minimum rises and no corner gets a
+  // condition number above worst_max_kappa (or the node's worst before the step).
   run_sweeps(options.worst_sweeps, options.worst_target, [&](int v) {
     const NodeQuality old = node_quality(mesh, hexes_of[v], v);
     if (!(old.min_sj < options.worst_target)) return false;
@@ -245,7 +248,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     for (int k = 0; k < 5; ++k, step *= 0.5) {
       place(v, start + step * direction);
       const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
-      if (q.min_sj > old.min_sj + 1e-9) return true;
+      if (q.min_sj > old.min_sj + 1e-9 && q.max_kappa <= std::max(old.max_kappa, options.worst_max_kappa)) return true;
     }
     mesh.points[v] = start;
     return false;

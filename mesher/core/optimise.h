@@ -15,6 +15,10 @@ struct OptimiseOptions {
   int condition_sweeps = 8;     ///< passes of per-node condition-number descent
   int worst_sweeps = 8;         ///< passes raising the worst corners (local max–min ascent)
   double worst_target = 0.3;    ///< … at the nodes of hexes with scaled Jacobian below this
+  /// … making no corner's condition number larger than this (or the node's largest before): a
+  /// scaled Jacobian sees angles only, so raising it can shrink an edge towards nothing; the
+  /// descent after it undoes most of that, but not all (see MeshOptions::last_worst_sweeps).
+  double worst_max_kappa = std::numeric_limits<double>::infinity();
   double descent_floor = 0.4;   ///< the descent may lower a free node's corners down to this (≥ 1: never)
 };
 
@@ -32,8 +36,8 @@ enum NodeMobility : char {
 };
 
 /// Quality of the corners whose Jacobian moves with node v (its own corner and the 3 corners it is
-/// an edge neighbour of) in each of `hexes` (those holding v): their minimum scaled Jacobian, Σκ
-/// and Σκ², and with `gradient` ∂(Σκ²)/∂x_v, from ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for
+/// an edge neighbour of) in each of `hexes` (those holding v): their minimum scaled Jacobian, Σκ,
+/// Σκ² and largest κ, and with `gradient` ∂(Σκ²)/∂x_v, from ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for
 /// A = [x_j−x_i, x_k−x_i, x_l−x_i], computed from the cross products of A's columns (adj A) without
 /// inverting A. An inverted corner makes the sums infinite, but the scan goes on, so min_sj is the
 /// true minimum (what untangling raises); one below `reject_below` scaled Jacobian (for a trial
@@ -45,6 +49,7 @@ enum NodeMobility : char {
 struct NodeQuality {
   double min_sj = std::numeric_limits<double>::infinity();
   double kappa = 0, kappa2 = 0;
+  double max_kappa = 0;  ///< the largest corner κ
   double shortfall = 0;
 };
 NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr,
@@ -55,7 +60,7 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
 /// descent of node_quality's shortfall from a tenth of the cubed local edge length), then three phases:
 /// smart Laplacian smoothing (towards the centroid of the hex-edge neighbours, steps 1, ½, ¼);
 /// raising the worst corners (nodes of hexes below worst_target step along the gradient of their
-/// local minimum scaled Jacobian); then per-node descent of Σ κ² over the corners the node takes
+/// local minimum scaled Jacobian, no corner κ made above worst_max_kappa); then per-node descent of Σ κ² over the corners the node takes
 /// part in (analytic gradient, backtracking).
 /// A move is kept only if its phase's local objective improves and the minimum scaled Jacobian
 /// of the corners it moves does not drop (in the descent, at a free node, it may, but not below
