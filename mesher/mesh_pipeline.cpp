@@ -154,7 +154,8 @@ Raised fill_and_raise(MeshResult r, const front::Layers& layers, const front::Su
 double boundary_tolerance(double diagonal, double size) { return std::max(0.005 * diagonal, 0.3 * size); }
 
 // The rest of the pipeline on a mesh from fill_and_raise: the optimiser's last phase (Σκ²
-// descent), then the self-check. Throws as mesh_surface does.
+// descent, after more passes raising the corners still below its target), then the
+// self-check. Throws as mesh_surface does.
 void descend_and_check(Raised& raised, const SurfaceMesh& input, const MeshOptions& options, const std::string& name,
                        StageClock& clock, const Progress& progress) {
   MeshResult& r = raised.mesh;
@@ -162,7 +163,10 @@ void descend_and_check(Raised& raised, const SurfaceMesh& input, const MeshOptio
     clock.start("optimise");
     const Freedom& freedom = raised.freedom;
     OptimiseOptions last_phase = options.optimise;
-    last_phase.smoothing_sweeps = last_phase.worst_sweeps = 0;
+    last_phase.smoothing_sweeps = 0;
+    last_phase.worst_sweeps =
+        r.optimisation.min_scaled_jacobian_after < options.optimise.worst_target ? options.last_worst_sweeps : 0;
+    last_phase.worst_max_kappa = options.last_worst_max_kappa;
     const double share = share_before_descent(options.optimise);
     const OptimiseResult descent = optimise(r.mesh, freedom.mobility, last_phase, freedom.project, [&](double f) {
       if (progress) progress("optimise", share + (1 - share) * f);

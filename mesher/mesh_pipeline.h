@@ -19,6 +19,16 @@ struct MeshOptions {
   front::SurfaceOptions surface;
   front::LayerOptions layers;
   OptimiseOptions optimise;
+  /// Passes raising the corners still below the optimiser's worst_target once more, just before
+  /// its descent (after what decides between layer counts, see mesh_surface): where the first
+  /// passes stalled, more of them go on lifting the minimum (a propeller 0.198 → 0.224, a bent
+  /// pipe 0.231 → 0.246, gmsh's boolean demo 0.295 → 0.300) ...
+  int last_worst_sweeps = 16;
+  /// ... making no corner's κ larger than this there (OptimiseOptions::worst_max_kappa): without
+  /// a bound, where details below h leave tiny edges, they shrank them further and the descent
+  /// could not repair it (a CAD chair's mean κ 4.97 → 6.08; with 30, 5.25; with 10 the minimum
+  /// gains were mostly lost).
+  double last_worst_max_kappa = 30;
   bool shell_only = false;  ///< stop after the layers (no core, no optimisation)
   /// Refuse (InputError) when the mesh would exceed this many hexes: estimated right after the
   /// surface stage from the enclosed volume and h, and checked again after the core.

@@ -413,7 +413,8 @@ TEST(MeshCommand, WhereTheFrontsLeaveAThinCoreFewerLayersAreKept) {
 
   // With the layer count chosen (--layers) it stands: the mesh of all the layers, nothing retried
   // (its minimum is the trial's, from the optimiser's first phases, or higher: the last phase
-  // never lowers it).
+  // never lowers it and raises the worst corners further, 0.222 → 0.231, but not to what the
+  // fewer layers give).
   const auto [chosen, chosen_out, chosen_j] =
       run_mesh(input, fmt::format("--size 1.5 --layers {} -q", reached), "dumbbell_chosen");
   ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
@@ -421,7 +422,7 @@ TEST(MeshCommand, WhereTheFrontsLeaveAThinCoreFewerLayersAreKept) {
   EXPECT_FALSE(chosen_j["front"].contains("layer_trials"));
   const double chosen_min = check_file(chosen_out).min_sj;
   EXPECT_GE(chosen_min, min_reached - 1e-12);
-  EXPECT_LT(chosen_min, min_reached + 0.01);
+  EXPECT_LT(chosen_min, ind.min_sj - 0.02) << min_reached;
 }
 
 TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
