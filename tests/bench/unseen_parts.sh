@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Meshes parts nobody tuned plaster for, at their default size: the CAD demos shipped with gmsh
-# (gmsh-doc: every .geo and STEP file, tessellated by gmsh into STL) and OpenCASCADE's sample
-# STLs. Prints one line per part: exit code, then hexes, layers, min/mean scaled Jacobian, mean
-# corner κ, boundary distance / diagonal, volume error and seconds from the report (or the
-# message for a refused input). Not a test: most demos are open surfaces or assemblies of solids
+# (gmsh-doc: every .geo and STEP file, tessellated by gmsh into STL), OpenCASCADE's sample STLs
+# and its sample CAD files (BREP, STEP, IGES: chairs, cookers, nuts, screws, a crank arm…,
+# tessellated by gmsh the same way). Prints one line per part: exit code, then hexes, layers,
+# min/mean scaled Jacobian, mean corner κ, boundary distance / diagonal, volume error and seconds
+# from the report (or the message for a refused input). Not a test: most demos are open surfaces or assemblies of solids
 # sharing faces, which plaster refuses with exit 2, and that is the point of running them too.
 #   tests/bench/unseen_parts.sh [BUILD_DIR] [WORK_DIR]
 set -uo pipefail
@@ -12,6 +13,7 @@ work=${2:-$(mktemp -d)}
 plaster=$(cd "$build" && pwd)/bin/plaster
 demos=/usr/share/doc/gmsh-doc/doc/gmsh/demos/boolean
 occ=/usr/share/opencascade/data/stl
+occ_cad=/usr/share/opencascade/data
 mkdir -p "$work"
 cd "$work" || exit 1
 # The .geo demos import the STEP files next to them, so all are copied (unzipped) here first.
@@ -21,6 +23,11 @@ for src in *.geo *.step *.stp; do
   [ -e "$src" ] && timeout 120 gmsh -2 "$src" -format stl -o "${src%.*}.stl" -v 0 > /dev/null 2>&1
 done
 for f in "$occ"/*.stl; do [ -e "$f" ] && cp "$f" "occ_$(basename "$f")"; done
+for f in "$occ_cad"/occ/*.brep "$occ_cad"/step/*.step "$occ_cad"/iges/*.iges; do
+  # In a subshell that does not exec gmsh, so that gmsh crashing on a file (2 of them) leaves
+  # no job message.
+  [ -e "$f" ] && (timeout 120 gmsh -2 "$f" -format stl -o "occ_$(basename "${f%.*}")_${f##*.}.stl" -v 0; true) > /dev/null 2>&1
+done
 printf '%-28s %4s %8s %6s %7s %7s %7s %9s %8s %7s\n' part exit hexes layers min_sj mean_sj kappa dist/diag vol_err seconds
 for stl in *.stl; do
   name=${stl%.stl}
