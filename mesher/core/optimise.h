@@ -17,7 +17,8 @@ struct OptimiseOptions {
   double worst_target = 0.3;    ///< … at the nodes of hexes with scaled Jacobian below this
   /// … making no corner's condition number larger than this (or the node's largest before): a
   /// scaled Jacobian sees angles only, so raising it can shrink an edge towards nothing; the
-  /// descent after it undoes most of that, but not all (see MeshOptions::last_worst_sweeps).
+  /// descent after it undoes most of that, but not all (the mesh pipeline's last raising
+  /// passes are bounded).
   double worst_max_kappa = std::numeric_limits<double>::infinity();
   double descent_floor = 0.4;   ///< the descent may lower a free node's corners down to this (≥ 1: never)
 };
@@ -60,8 +61,8 @@ NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int
 /// descent of node_quality's shortfall from a tenth of the cubed local edge length), then three phases:
 /// smart Laplacian smoothing (towards the centroid of the hex-edge neighbours, steps 1, ½, ¼);
 /// raising the worst corners (nodes of hexes below worst_target step along the gradient of their
-/// local minimum scaled Jacobian, no corner κ made above worst_max_kappa); then per-node descent of Σ κ² over the corners the node takes
-/// part in (analytic gradient, backtracking).
+/// local minimum scaled Jacobian, no corner κ made above worst_max_kappa); then per-node descent
+/// of Σ κ² over the corners the node takes part in (analytic gradient, backtracking).
 /// A move is kept only if its phase's local objective improves and the minimum scaled Jacobian
 /// of the corners it moves does not drop (in the descent, at a free node, it may, but not below
 /// descent_floor nor the mesh's minimum when the descent starts), so the mesh's minimum scaled
