@@ -22,7 +22,7 @@ struct MeshOptions {
   /// Passes raising the corners still below the optimiser's worst_target once more, just before
   /// its descent (after what decides between layer counts, see mesh_surface): where the first
   /// passes stalled, more of them go on lifting the minimum (a propeller 0.198 → 0.224, a bent
-  /// pipe 0.231 → 0.246, gmsh's boolean demo 0.295 → 0.300) ...
+  /// pipe 0.231 → 0.246, gmsh's boolean demo 0.291 → 0.300) ...
   int last_worst_sweeps = 16;
   /// ... making no corner's κ larger than this there (OptimiseOptions::worst_max_kappa): without
   /// a bound, where details below h leave tiny edges, they shrank them further and the descent

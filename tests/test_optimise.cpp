@@ -143,22 +143,18 @@ TEST(Optimise, RaisingTheWorstCornersMakesNoConditionNumberAboveItsBound) {
   raise.untangle_sweeps = raise.smoothing_sweeps = raise.condition_sweeps = 0;
   raise.worst_sweeps = 16;
   raise.worst_target = 0.9;
-  const auto max_kappa = [](const HexMesh& m) {  // from quality.h, not node_quality
-    double worst = 0;
-    for (std::size_t c = 0; c < m.hexes.size(); ++c)
-      for (int k = 0; k < 8; ++k) worst = std::max(worst, corner_condition_number(corner_jacobian(hex_points(m, c), k)));
-    return worst;
-  };
   HexMesh unbounded = start, bounded = start;
   optimise(unbounded, mobility, raise);
   OptimiseOptions bound = raise;
-  bound.worst_max_kappa = max_kappa(start);  // 87
+  // 87: quality.h's corner κ, not node_quality's (over non-inverted corners: raising never inverts)
+  bound.worst_max_kappa = q0.max_corner_condition;
   optimise(bounded, mobility, bound);
-  EXPECT_GT(summarize_quality(unbounded).min_scaled_jacobian, q0.min_scaled_jacobian + 0.05);  // 0.031 → 0.141
-  EXPECT_GT(max_kappa(unbounded), 1.5 * bound.worst_max_kappa);                                // 155
-  EXPECT_GT(summarize_quality(bounded).min_scaled_jacobian, q0.min_scaled_jacobian + 0.05)
-      << q0.min_scaled_jacobian << " → " << summarize_quality(bounded).min_scaled_jacobian;
-  EXPECT_LE(max_kappa(bounded), bound.worst_max_kappa * (1 + 1e-12));
+  const QualitySummary qu = summarize_quality(unbounded), qb = summarize_quality(bounded);
+  EXPECT_GT(qu.min_scaled_jacobian, q0.min_scaled_jacobian + 0.05);  // 0.031 → 0.141
+  EXPECT_GT(qu.max_corner_condition, 1.5 * bound.worst_max_kappa);   // 155
+  EXPECT_GT(qb.min_scaled_jacobian, q0.min_scaled_jacobian + 0.05)
+      << q0.min_scaled_jacobian << " → " << qb.min_scaled_jacobian;
+  EXPECT_LE(qb.max_corner_condition, bound.worst_max_kappa * (1 + 1e-12));
 }
 
 TEST(Optimise, TheDescentTradesGoodCornersForAllTheRest) {
