@@ -2,7 +2,8 @@
 # Meshes parts nobody tuned plaster for, at their default size: the CAD demos shipped with gmsh
 # (gmsh-doc: every .geo and STEP file, tessellated by gmsh into STL), OpenCASCADE's sample STLs
 # and its sample CAD files (BREP, STEP, IGES: chairs, cookers, nuts, screws, a crank arm…,
-# tessellated by gmsh the same way). Prints one line per part: exit code, then hexes, layers,
+# tessellated by gmsh the same way), and scan-like organic solids (organic_parts.py: dense
+# marching-cubes surfaces of noisy smooth shapes, one of genus 2). Prints one line per part: exit code, then hexes, layers,
 # min/mean scaled Jacobian, mean corner κ, boundary distance / diagonal, volume error and seconds
 # from the report (or the message for a refused input). Not a test: most demos are open surfaces or assemblies of solids
 # sharing faces, which plaster refuses with exit 2, and that is the point of running them too.
@@ -11,6 +12,7 @@ set -uo pipefail
 build=${1:-build}
 work=${2:-$(mktemp -d)}
 plaster=$(cd "$build" && pwd)/bin/plaster
+here=$(cd "$(dirname "$0")" && pwd)
 demos=/usr/share/doc/gmsh-doc/doc/gmsh/demos/boolean
 occ=/usr/share/opencascade/data/stl
 occ_cad=/usr/share/opencascade/data
@@ -28,6 +30,7 @@ for f in "$occ_cad"/occ/*.brep "$occ_cad"/step/*.step "$occ_cad"/iges/*.iges; do
   # no job message.
   [ -e "$f" ] && (timeout 120 gmsh -2 "$f" -format stl -o "occ_$(basename "${f%.*}")_${f##*.}.stl" -v 0; true) > /dev/null 2>&1
 done
+/usr/bin/python3 "$here/organic_parts.py" . || echo "organic_parts.py failed (needs python3-vtk9)"
 printf '%-28s %4s %8s %6s %7s %7s %7s %9s %8s %7s\n' part exit hexes layers min_sj mean_sj kappa dist/diag vol_err seconds
 for stl in *.stl; do
   name=${stl%.stl}
