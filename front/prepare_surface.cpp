@@ -17,6 +17,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Random.h>
@@ -162,51 +163,169 @@ WallThickness wall_thickness(const CgalMesh& m, double size) {
   }
   return w;
 }
-// Unmarks the feature curves shorter than `min_length`: chains of feature edges between vertices
-// with other than two feature edges (or closed loops), also ended where they turn by more than
-// 45°, measured again after each pass so that a short spur removed from a junction lets the
-// chains through it join. Returns how many edges were unmarked. (For noise: see prepare_surface.)
+// The feature curves of m: chains of feature edges between vertices with other than two
+// feature edges (or closed loops), also ended where they turn by more than 45°.
+std::vector<std::vector<CEdge>> feature_chains(const CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature) {
+  std::vector<int> degree(m.number_of_vertices(), 0);
+  for (CEdge e : m.edges())
+    if (feature[e]) ++degree[m.vertex(e, 0)], ++degree[m.vertex(e, 1)];
+  std::vector<std::vector<CEdge>> chains;
+  std::vector<char> seen(m.number_of_edges(), 0);
+  for (CEdge start : m.edges()) {
+    if (!feature[start] || seen[start]) continue;
+    // Walk both ways from `start` through vertices of feature degree 2.
+    std::vector<CEdge>& chain = chains.emplace_back(1, start);
+    seen[start] = 1;
+    for (int side = 0; side < 2; ++side) {
+      auto h = side == 0 ? m.halfedge(start) : m.opposite(m.halfedge(start));
+      while (degree[m.target(h)] == 2) {
+        // The other feature edge at target(h).
+        auto next = CgalMesh::null_halfedge();
+        for (auto g : CGAL::halfedges_around_source(m.target(h), m))
+          if (feature[m.edge(g)] && m.edge(g) != m.edge(h)) next = g;
+        if (next == CgalMesh::null_halfedge() || seen[m.edge(next)]) break;  // closed loop
+        // A turn of more than 45° ends the curve too: a part's edges bend smoothly at the scale
+        // of its mesh (or meet at corners, which are junctions), a noisy crease zigzags.
+        const auto in = m.point(m.target(h)) - m.point(m.source(h));
+        const auto out = m.point(m.target(next)) - m.point(m.source(next));
+        if (in * out < std::cos(CGAL_PI / 4) * std::sqrt(in.squared_length() * out.squared_length())) break;
+        seen[m.edge(next)] = 1;
+        chain.push_back(m.edge(next));
+        h = next;
+      }
+    }
+  }
+  return chains;
+}
+
+double chain_length(const CgalMesh& m, const std::vector<CEdge>& chain) {
+  double length = 0;
+  for (CEdge e : chain) length += PMP::edge_length(e, m);
+  return length;
+}
+
+// Unmarks the feature curves (feature_chains) shorter than `min_length`, measured again after
+// each pass so that a short spur removed from a junction lets the chains through it join.
+// Returns how many edges were unmarked. (For noise: see prepare_surface.)
 std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<CEdge, bool>& feature,
                                       double min_length) {
   std::size_t dropped = 0;
   for (bool changed = true; changed;) {
     changed = false;
-    std::vector<int> degree(m.number_of_vertices(), 0);
-    for (CEdge e : m.edges())
-      if (feature[e]) ++degree[m.vertex(e, 0)], ++degree[m.vertex(e, 1)];
-    std::vector<char> seen(m.number_of_edges(), 0);
-    for (CEdge start : m.edges()) {
-      if (!feature[start] || seen[start]) continue;
-      // Walk both ways from `start` through vertices of feature degree 2.
-      std::vector<CEdge> chain = {start};
-      seen[start] = 1;
-      double length = std::sqrt(CGAL::squared_distance(m.point(m.vertex(start, 0)), m.point(m.vertex(start, 1))));
-      for (int side = 0; side < 2; ++side) {
-        auto h = side == 0 ? m.halfedge(start) : m.opposite(m.halfedge(start));
-        while (degree[m.target(h)] == 2) {
-          // The other feature edge at target(h).
-          auto next = CgalMesh::null_halfedge();
-          for (auto g : CGAL::halfedges_around_source(m.target(h), m))
-            if (feature[m.edge(g)] && m.edge(g) != m.edge(h)) next = g;
-          if (next == CgalMesh::null_halfedge() || seen[m.edge(next)]) break;  // closed loop
-          // A turn of more than 45° ends the curve too: a part's edges bend smoothly at the scale
-          // of its mesh (or meet at corners, which are junctions), a noisy crease zigzags.
-          const auto in = m.point(m.target(h)) - m.point(m.source(h));
-          const auto out_ = m.point(m.target(next)) - m.point(m.source(next));
-          if (in * out_ < std::cos(CGAL_PI / 4) * std::sqrt(in.squared_length() * out_.squared_length())) break;
-          seen[m.edge(next)] = 1;
-          chain.push_back(m.edge(next));
-          length += std::sqrt(CGAL::squared_distance(m.point(m.source(next)), m.point(m.target(next))));
-          h = next;
-        }
-      }
-      if (length >= min_length) continue;
+    for (const std::vector<CEdge>& chain : feature_chains(m, feature)) {
+      if (chain_length(m, chain) >= min_length) continue;
       for (CEdge e : chain) feature[e] = false;
       dropped += chain.size();
       changed = true;
     }
   }
   return dropped;
+}
+
+constexpr double kCloseCurveGap = 0.3;  ///< × h: closer feature curves make slivers (atan 0.3 = 17°)
+constexpr double kStripTurn = 100 * CGAL_PI / 180;  ///< most a dropped strip's two curves turn together
+
+// Unmarks feature curves that run closer than `gap` to another curve (they do not meet) over at
+// least half their length, bounding a strip narrower than the remesher's edges whose triangles
+// would span it as slivers: a chamfer or an edge break (a 40 × 30 × 10 block's 0.3 chamfers at
+// h 2.27: 87 triangles under 10°, the mesh's minimum scaled Jacobian 0.013). Only strips whose two curves bend the surface
+// the same way and together by at most kStripTurn (a step's bend opposite ways, a thin blade's
+// end 180°), and not a curve with close curves on both sides: that is a band of narrow strips,
+// the part's shape at h (a coarse tube's facets). Of a pair the curve that bends the surface
+// least goes first; the other, no longer close, stays. Dropping a curve moves the surface by
+// less than the strip's width. Returns how many edges were unmarked.
+std::size_t drop_close_feature_curves(const CgalMesh& m, CgalMesh::Property_map<CEdge, bool>& feature, double gap) {
+  using Segment = Kernel::Segment_3;
+  const std::vector<std::vector<CEdge>> chains = feature_chains(m, feature);
+  std::vector<int> chain_of(m.number_of_edges(), -1);
+  std::vector<Segment> segments;
+  std::vector<CEdge> segment_edge;
+  for (std::size_t c = 0; c < chains.size(); ++c)
+    for (CEdge e : chains[c]) {
+      chain_of[e] = static_cast<int>(c);
+      segments.emplace_back(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1)));
+      segment_edge.push_back(e);
+    }
+  if (segments.empty()) return 0;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, std::vector<Segment>::const_iterator>>>;
+  const Tree tree(segments.cbegin(), segments.cend());
+  // Chains that share a vertex meet at a corner, where they are close by nature: not counted.
+  std::vector<std::vector<int>> chains_at(m.number_of_vertices());
+  for (std::size_t c = 0; c < chains.size(); ++c)
+    for (CEdge e : chains[c])
+      for (int k = 0; k < 2; ++k) {
+        auto& at = chains_at[m.vertex(e, k)];
+        if (std::find(at.begin(), at.end(), static_cast<int>(c)) == at.end()) at.push_back(static_cast<int>(c));
+      }
+  // The surface's turn at e: positive where it is convex (outward normals).
+  const auto turn = [&](CEdge e) {
+    const auto h = m.halfedge(e);
+    const auto normal = [&](CgalMesh::Halfedge_index g) { return PMP::compute_face_normal(m.face(g), m); };
+    const double angle = std::acos(std::clamp(normal(h) * normal(m.opposite(h)), -1.0, 1.0));
+    const auto apex = m.point(m.target(m.next(m.opposite(h)))) - m.point(m.source(h));
+    return apex * normal(h) < 0 ? angle : -angle;
+  };
+  std::vector<double> mean_turn(chains.size(), 0);
+  std::vector<std::pair<double, std::size_t>> order;  // (mean |turn|, chain)
+  for (std::size_t c = 0; c < chains.size(); ++c) {
+    for (CEdge e : chains[c]) mean_turn[c] += turn(e);
+    mean_turn[c] /= static_cast<double>(chains[c].size());
+    order.emplace_back(std::abs(mean_turn[c]), c);
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<char> dropped(chains.size(), 0);
+  std::size_t unmarked = 0;
+  std::vector<Tree::Primitive_id> near;
+  for (const auto& [least_turn, c] : order) {
+    std::vector<int> met;  // chains with a vertex on c (c among them)
+    for (CEdge e : chains[c])
+      for (int k = 0; k < 2; ++k) met.insert(met.end(), chains_at[m.vertex(e, k)].begin(), chains_at[m.vertex(e, k)].end());
+    std::sort(met.begin(), met.end());
+    met.erase(std::unique(met.begin(), met.end()), met.end());
+    // Length of c with another curve close on one side of it, and on both: a curve between two
+    // narrow strips is inside a band of them (a coarse tube's facets, a fillet's middle crease),
+    // which is the part's shape at h and stays; one with a wide face on its other side bounds
+    // a strip narrower than h (a chamfer, an edge break) that the remesher fills with slivers.
+    double close = 0, close_both = 0;
+    for (CEdge e : chains[c]) {
+      const Point a = m.point(m.vertex(e, 0)), b = m.point(m.vertex(e, 1)), p = CGAL::midpoint(a, b);
+      // Directions into the two faces of e, across it.
+      const auto across = [&](CgalMesh::Halfedge_index g) {
+        const auto along = b - a, to_apex = m.point(m.target(m.next(g))) - a;
+        return to_apex - along * ((to_apex * along) / along.squared_length());
+      };
+      const auto into_first = across(m.halfedge(e)), into_second = across(m.opposite(m.halfedge(e)));
+      near.clear();
+      tree.all_intersected_primitives(
+          Kernel::Iso_cuboid_3(p.x() - gap, p.y() - gap, p.z() - gap, p.x() + gap, p.y() + gap, p.z() + gap),
+          std::back_inserter(near));
+      // Sides with a close curve, counting those already dropped (a band stays a band), and
+      // whether one that stays is close.
+      bool first_side = false, second_side = false, kept_close = false;
+      for (const auto& id : near) {
+        const int other = chain_of[segment_edge[static_cast<std::size_t>(id - segments.cbegin())]];
+        if (std::binary_search(met.begin(), met.end(), other)) continue;
+        // A chamfer's or edge break's two curves bend the same way and together by less than
+        // about a right angle; a step's bend opposite ways and a thin blade's end by 180°.
+        if (mean_turn[other] * mean_turn[c] <= 0 || std::abs(mean_turn[other] + mean_turn[c]) > kStripTurn) continue;
+        if (!(CGAL::squared_distance(p, *id) < gap * gap)) continue;
+        const auto to_other = CGAL::midpoint(id->source(), id->target()) - p;
+        (to_other * into_first / std::sqrt(into_first.squared_length()) >=
+                 to_other * into_second / std::sqrt(into_second.squared_length())
+             ? first_side
+             : second_side) = true;
+        kept_close = kept_close || !dropped[other];
+      }
+      if (kept_close) close += PMP::edge_length(e, m);
+      if (first_side && second_side) close_both += PMP::edge_length(e, m);
+    }
+    const double length = chain_length(m, chains[c]);
+    if (close < 0.5 * length || close_both >= 0.5 * length) continue;
+    dropped[c] = 1;
+    for (CEdge e : chains[c]) feature[e] = false;
+    unmarked += chains[c].size();
+  }
+  return unmarked;
 }
 
 // Smallest angle of the triangle (a, b, c), in radians.
@@ -290,10 +409,24 @@ void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> fe
 
 // Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
 // (marked again on the result). With `drop_short_curves`, feature curves shorter than `size`
-// are treated as smooth first; returns how many edges that unmarked.
-std::size_t remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double size,
-                           const SurfaceOptions& options, bool drop_short_curves) {
-  const std::size_t smoothed = drop_short_curves ? drop_short_feature_curves(m, feature, size) : 0;
+// are treated as smooth first, and with options.drop_close_curves those on strips narrower than
+// kCloseCurveGap·size (drop_close_feature_curves); returns how many edges each concerns.
+struct Remeshed {
+  std::size_t short_curve_edges = 0;  ///< unmarked by drop_short_curves
+  std::size_t close_curve_edges = 0;  ///< on strips narrower than kCloseCurveGap h (unmarked if asked)
+};
+Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double size,
+                        const SurfaceOptions& options, bool drop_short_curves) {
+  Remeshed r;
+  r.short_curve_edges = drop_short_curves ? drop_short_feature_curves(m, feature, size) : 0;
+  if (options.drop_close_curves) {
+    r.close_curve_edges = drop_close_feature_curves(m, feature, kCloseCurveGap * size);
+  } else {  // only counted, on a copy of the marks
+    auto probe = m.add_property_map<CEdge, bool>("e:close_probe", false).first;
+    for (CEdge e : m.edges()) probe[e] = feature[e];
+    r.close_curve_edges = drop_close_feature_curves(m, probe, kCloseCurveGap * size);
+    m.remove_property_map(probe);
+  }
   // Feature edges are constrained: split and collapsed along their curve but never flipped or
   // smoothed, and feature corners (not exactly two feature edges) stay. Long feature edges are
   // split first so the remesher can treat them like others. (relax_constraints, which slides
@@ -342,7 +475,7 @@ std::size_t remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feat
   m.collect_garbage();
   PMP::detect_sharp_edges(m, options.feature_angle, feature);
   if (drop_short_curves) drop_short_feature_curves(m, feature, size);
-  return smoothed;
+  return r;
 }
 }  // namespace
 
@@ -387,12 +520,12 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
     // those are real short edges between corners, and smoothing them let the remesher cut a
     // corner of OpenCASCADE's `shape` by 1.6× the boundary tolerance.
     const CgalMesh unremeshed = m;
-    remesh_to_size(m, feature, out.size, options, false);
+    out.close_curve_edges = remesh_to_size(m, feature, out.size, options, false).close_curve_edges;
     bool folded = PMP::does_self_intersect(m);
     if (folded) {
       CgalMesh retry = unremeshed;
       auto retry_feature = retry.property_map<CEdge, bool>("e:feature").first;
-      if (const std::size_t smoothed = remesh_to_size(retry, retry_feature, out.size, options, true);
+      if (const std::size_t smoothed = remesh_to_size(retry, retry_feature, out.size, options, true).short_curve_edges;
           smoothed > 0 && !PMP::does_self_intersect(retry)) {
         m = std::move(retry);
         feature = m.property_map<CEdge, bool>("e:feature").first;

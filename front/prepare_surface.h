@@ -16,6 +16,9 @@ struct SurfaceOptions {
   double feature_angle = 40;  ///< dihedral angle (degrees) above which an edge is a sharp feature
   int iterations = 10;        ///< isotropic remeshing iterations
   bool remesh = true;         ///< false: keep the input triangles (still checked and oriented)
+  /// Treat as smooth the feature curves that bound strips narrower than 0.3 h (chamfers, edge
+  /// breaks; see PreparedSurface::close_curve_edges), which the remesher fills with slivers.
+  bool drop_close_curves = false;
 };
 
 /// A closed, outward-oriented, non-self-intersecting triangle surface and its sharp features.
@@ -26,6 +29,10 @@ struct PreparedSurface {
   std::size_t components = 0;      ///< connected components (bodies and cavities)
   std::size_t flipped_components = 0;  ///< components whose orientation was reversed
   double volume = 0;  ///< enclosed by the oriented input (cavities subtracted), before remeshing
+  /// Sharp edges of the input on strips narrower than 0.3 h between two feature curves that bend
+  /// the surface the same way, together by at most 100° (chamfers, edge breaks): those
+  /// SurfaceOptions::drop_close_curves treats as smooth (or would, when it is off).
+  std::size_t close_curve_edges = 0;
   std::vector<std::string> warnings;
 };
 

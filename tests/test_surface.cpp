@@ -41,6 +41,25 @@ double bbox_diagonal(const SurfaceMesh& m) {
   return (hi - lo).norm();
 }
 
+// The smallest angle of triangle f of m, in degrees.
+double smallest_angle(const SurfaceMesh& m, SurfaceMesh::FaceHandle f) {
+  std::vector<Vec3> p;
+  for (auto v : m.fv_range(f)) p.push_back(point(m, v));
+  double least = 180;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
+    least = std::min(least, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
+  }
+  return least;
+}
+
+// The smallest angle of any triangle of m, in degrees.
+double smallest_angle(const SurfaceMesh& m) {
+  double least = 180;
+  for (auto f : m.faces()) least = std::min(least, smallest_angle(m, f));
+  return least;
+}
+
 RemeshStats measure(const SurfaceMesh& input, const front::PreparedSurface& s) {
   RemeshStats r;
   const SurfaceMesh& m = s.mesh;
@@ -53,13 +72,7 @@ RemeshStats measure(const SurfaceMesh& input, const front::PreparedSurface& s) {
   r.edges_in_band = double(in_band) / m.n_edges();
   std::size_t good30 = 0, good25 = 0;
   for (auto f : m.faces()) {
-    std::vector<Vec3> p;
-    for (auto v : m.fv_range(f)) p.push_back(point(m, v));
-    double min_angle = 180;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
-      min_angle = std::min(min_angle, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
-    }
+    const double min_angle = smallest_angle(m, f);
     good30 += min_angle >= 30;
     good25 += min_angle >= 25;
   }
@@ -417,4 +430,36 @@ TEST(SurfacePreparation, AScansNoiseIsNotKeptAsSharpEdges) {
   EXPECT_EQ(std::count_if(s.warnings.begin(), s.warnings.end(),
                           [](const std::string& w) { return w.find("treated as smooth") != std::string::npos; }),
             1);
+}
+
+TEST(SurfacePreparation, AChamferNarrowerThanTheSizeIsSmoothedOverOnlyWhenAsked) {
+  // A 40 × 10 × 40 block with one edge chamfered 0.3 × 0.3 (a strip 0.42 wide) at h 3: its two
+  // feature curves are 0.14 h apart, and the remesher fills the strip with slivers. Asked to,
+  // it treats one of them as smooth: no sliver is left, and the surface moves by less than the
+  // strip's width.
+  const SurfaceMesh block = test::extruded_polygon({{0, 0}, {40, 0}, {40, 9.7}, {39.7, 10}, {0, 10}}, 40);
+  front::SurfaceOptions o;
+  o.size = 3;
+  const front::PreparedSurface kept = front::prepare_surface(block, o, "block");
+  EXPECT_EQ(kept.close_curve_edges, 1u);  // one of the chamfer's two curves (a single input edge)
+  EXPECT_LT(smallest_angle(kept.mesh), 15.0);
+  o.drop_close_curves = true;
+  const front::PreparedSurface smoothed = front::prepare_surface(block, o, "block");
+  EXPECT_EQ(smoothed.close_curve_edges, 1u);
+  EXPECT_GT(smallest_angle(smoothed.mesh), 20.0);
+  EXPECT_LT(front::two_sided_distance(smoothed.mesh, block, 0.1), 0.42);
+  EXPECT_EQ(front::count_self_intersections(smoothed.mesh), 0u);
+}
+
+TEST(SurfacePreparation, AStepOrABandOfNarrowFacetsIsNotAStripToSmoothOver) {
+  // A 0.3 step's two curves bend the surface opposite ways: smoothing one would turn the step
+  // into a slope. An octagonal bar at h 8: every facet (2.3) is narrower than 0.3 h, but each
+  // curve has one as close on both sides: the facets are the bar's shape at h, not a strip.
+  front::SurfaceOptions o;
+  o.drop_close_curves = true;
+  o.size = 3;
+  const SurfaceMesh stepped = test::extruded_polygon({{0, 0}, {40, 0}, {40, 10}, {16, 10}, {16, 9.7}, {0, 9.7}}, 40);
+  EXPECT_EQ(front::prepare_surface(stepped, o, "step").close_curve_edges, 0u);
+  o.size = 8;
+  EXPECT_EQ(front::prepare_surface(test::faceted_cylinder(3, 30, 8), o, "bar").close_curve_edges, 0u);
 }

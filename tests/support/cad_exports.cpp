@@ -9,23 +9,34 @@
 
 namespace plaster::test {
 
-SurfaceMesh faceted_cylinder(double radius, double length, int sides) {
+SurfaceMesh extruded_polygon(const std::vector<Eigen::Vector2d>& section, double length) {
   SurfaceMesh m;
   std::vector<SurfaceMesh::VertexHandle> bottom, top;
-  for (int k = 0; k < sides; ++k) {
-    const double a = 2 * std::numbers::pi * k / sides;
-    bottom.push_back(m.add_vertex({radius * std::cos(a), radius * std::sin(a), 0}));
-    top.push_back(m.add_vertex({radius * std::cos(a), radius * std::sin(a), length}));
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : section) {
+    bottom.push_back(m.add_vertex({p.x(), p.y(), 0}));
+    top.push_back(m.add_vertex({p.x(), p.y(), length}));
+    centre += p / static_cast<double>(section.size());
   }
-  const auto bottom_centre = m.add_vertex({0, 0, 0}), top_centre = m.add_vertex({0, 0, length});
-  for (int k = 0; k < sides; ++k) {
-    const int j = (k + 1) % sides;
+  const auto bottom_centre = m.add_vertex({centre.x(), centre.y(), 0});
+  const auto top_centre = m.add_vertex({centre.x(), centre.y(), length});
+  for (std::size_t k = 0; k < section.size(); ++k) {
+    const std::size_t j = (k + 1) % section.size();
     m.add_face(bottom[k], bottom[j], top[j]);
     m.add_face(bottom[k], top[j], top[k]);
     m.add_face(bottom_centre, bottom[j], bottom[k]);
     m.add_face(top_centre, top[k], top[j]);
   }
   return m;
+}
+
+SurfaceMesh faceted_cylinder(double radius, double length, int sides) {
+  std::vector<Eigen::Vector2d> section;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2 * std::numbers::pi * k / sides;
+    section.emplace_back(radius * std::cos(a), radius * std::sin(a));
+  }
+  return extruded_polygon(section, length);
 }
 
 SurfaceMesh faceted_box(double x, double y, double z) {

@@ -3,7 +3,16 @@
 
 #include "mesher/core/surface_mesh.h"
 
+#include <Eigen/Core>
+
+#include <vector>
+
 namespace plaster::test {
+
+/// A closed, outward-oriented prism from z = 0 to `length` over `section`, a polygon in the xy
+/// plane counter-clockwise and star-shaped around its vertices' mean: one facet of two triangles
+/// per polygon edge, spanning the whole length, and the caps as fans around that mean.
+SurfaceMesh extruded_polygon(const std::vector<Eigen::Vector2d>& section, double length);
 
 /// A closed, outward-oriented cylinder on the z axis from 0 to `length`: `sides` side facets of
 /// two triangles each, spanning the whole length, and the caps as fans around their centres.
