@@ -210,6 +210,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   base.size = surface.size;
   base.surface_triangles = surface.mesh.n_faces();
   for (char f : surface.feature_edge) base.surface_features += f;
+  base.close_curve_edges = surface.close_curve_edges;
   base.input_volume = surface.volume;
   base.bounding_diagonal = front::bounding_diagonal(input);
   std::vector<Vec3> points;
@@ -307,6 +308,56 @@ Accuracy accuracy(const MeshResult& r) {
 constexpr Accuracy kAccuracyLimit{0.01, 0.005};
 constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside the limits
 
+// mesh_at_size, and where its minimum scaled Jacobian is poor (below kPoorMinimum) on a surface
+// with strips narrower than 0.3 h between feature curves (front::PreparedSurface::
+// close_curve_edges: chamfers, edge breaks), again with those strips' curves treated as smooth;
+// that mesh is kept if its minimum is kStripGain higher and it is no less accurate (each error
+// within its limit or the first mesh's). A 40 × 30 × 10 block with a hole, its edges chamfered
+// 0.3, at h 2.27: minimum 0.013 → 0.303. Only after a poor mesh: a smoothed curve lets the
+// boundary cut across its strip (by about half its width), and where strips are not the worst
+// detail the minimum moved either way when they were always smoothed (a chamfered L-bracket
+// 0.299 → 0.245, a propeller 0.224 → 0.052). It costs one more meshing where it runs.
+constexpr double kPoorMinimum = 0.25, kStripGain = 0.05;
+MeshResult mesh_at_size_smoothing_strips(const SurfaceMesh& input, const front::SurfaceProjector& on_input,
+                                         const front::FeatureCurves& curves, const MeshOptions& options,
+                                         double size, const std::string& name, const Progress& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  MeshResult first = mesh_at_size(input, on_input, curves, options, size, name, progress);
+  if (options.shell_only || options.surface.drop_close_curves || first.close_curve_edges == 0 ||
+      !(first.optimisation.min_scaled_jacobian_after < kPoorMinimum))
+    return first;
+  const double first_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  MeshOptions smoothing = options;
+  smoothing.surface.drop_close_curves = true;
+  std::optional<MeshResult> second;
+  try {
+    second = mesh_at_size(input, on_input, curves, smoothing, size, name,
+                          progress ? Progress([&](const std::string& stage, double f) {
+                            progress(fmt::format("{:<8} (strips smoothed)", stage), f);
+                          })
+                                   : Progress());
+  } catch (const MeshingFailure&) {  // no valid mesh this way: the first stands
+  } catch (const InputError&) {     // over --max-hexes this way: the same
+  }
+  // a as accurate as b, or within the limits
+  const auto no_worse = [](const Accuracy& a, const Accuracy& b) {
+    return a.volume <= std::max(b.volume, kAccuracyLimit.volume) &&
+           a.distance <= std::max(b.distance, kAccuracyLimit.distance);
+  };
+  const double gain = second ? second->optimisation.min_scaled_jacobian_after - first.optimisation.min_scaled_jacobian_after : 0;
+  if (!(gain >= kStripGain) || !no_worse(accuracy(*second), accuracy(first))) {
+    const double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    first.seconds.push_back({"strips trial", all - first_seconds});
+    return first;
+  }
+  second->warnings.push_back(fmt::format("{}: feature curves on strips narrower than 0.3 h (chamfers, edge breaks; {} "
+                                         "input edges) were treated as smooth: with them the minimum scaled Jacobian "
+                                         "was {:.3f}",
+                                         name, first.close_curve_edges, first.optimisation.min_scaled_jacobian_after));
+  second->seconds.push_back({"strips trial", first_seconds});
+  return std::move(*second);
+}
+
 // The size where an error modelled as c·h^p would be `aim`, from `error` at `size`; p fitted to
 // the previous try's error when there is one (within 1–4), else `exponent`.
 double size_for_error(double size, double error, double aim, double exponent,
@@ -324,7 +375,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   refuse_over_hex_limit(input, options, first, name);
   const front::SurfaceProjector on_input(input);
   const front::FeatureCurves curves(input, options.surface.feature_angle);
-  if (options.surface.size > 0) return mesh_at_size(input, on_input, curves, options, first, name, progress);
+  if (options.surface.size > 0)
+    return mesh_at_size_smoothing_strips(input, on_input, curves, options, first, name, progress);
   // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
   // fails its check, which in practice happens where h is coarse for a detail), or the mesh is
   // less accurate than kAccuracyLimit, a smaller one, up to three times within --max-hexes — a
@@ -354,7 +406,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       const Progress retry_progress = [&](const std::string& stage, double fraction) {
         progress(fmt::format("{:<8} (retry at h {:.4g})", stage, size), fraction);
       };
-      valid = mesh_at_size(input, on_input, curves, options, size, name,
+      valid = mesh_at_size_smoothing_strips(input, on_input, curves, options, size, name,
                            attempt > 0 && progress ? retry_progress : progress);
       valid_seconds = elapsed();
       tried_seconds += valid_seconds;

@@ -52,6 +52,7 @@ struct MeshResult {
   /// was tried (see mesh_surface)
   std::vector<std::pair<std::size_t, double>> layer_trials;
   std::size_t surface_triangles = 0, surface_features = 0;
+  std::size_t close_curve_edges = 0;    ///< front::PreparedSurface::close_curve_edges
   double size = 0;                      ///< the h used
   VoidFill core;
   OptimiseResult optimisation;
@@ -76,7 +77,10 @@ double volume_error(const MeshResult& r);
 /// three times, with a warning saying which size was used. With the layer count automatic and the
 /// mesh's minimum scaled Jacobian below the optimiser's target, the mesh is also made with one
 /// and two layers fewer, not fewer than one (thin cores between close fronts), keeping one whose
-/// minimum is 0.01 higher or reaches the target.
+/// minimum is 0.01 higher or reaches the target. A mesh whose minimum is under 0.25 on a surface
+/// with strips narrower than 0.3 h between feature curves (chamfers, edge breaks) is made again
+/// with those strips' curves treated as smooth, and that one kept if its minimum is 0.05 higher
+/// and it is no less accurate (with a warning).
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.
 using Progress = std::function<void(const std::string& stage, double fraction)>;

@@ -556,6 +556,25 @@ TEST(MeshCommand, WithoutSizeAFacetedPlateIsMeshedWithHexesAcrossItsThickness) {
   expect_follows_input(ind, io::read_surface(input.string()));
 }
 
+TEST(MeshCommand, AChamferNarrowerThanTheSizeIsSmoothedOverWhereItLeftThePoorestHexes) {
+  // A 40 × 10 × 40 block with one edge chamfered 0.3 at h 3: the remesher's slivers in the
+  // strip left a hex at scaled Jacobian 0.066. Meshed again with one of the strip's curves
+  // treated as smooth, the minimum is over 0.3 and the boundary still within 0.5% of the
+  // diagonal; the warning says what was smoothed and the minimum before.
+  const fs::path input = test::scratch("chamfered_block.off");
+  io::write_surface(input, test::extruded_polygon({{0, 0}, {40, 0}, {40, 9.7}, {39.7, 10}, {0, 10}}, 40));
+  const auto [r, out, j] = run_mesh(input.string(), "--size 3 -q", "chamfered_block");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_GT(ind.min_sj, 0.29);
+  expect_follows_input(ind, io::read_surface(input.string()));
+  const auto& warnings = j["warnings"];
+  EXPECT_EQ(std::count_if(warnings.begin(), warnings.end(),
+                          [](const auto& w) { return w.template get<std::string>().find("treated as smooth") != std::string::npos; }),
+            1);
+}
+
 TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
   // Every face of the cube reversed: flipped and meshed at the default size, the volume compared
   // with the oriented part's (it was compared with the input's negative one: "-200% off", and
