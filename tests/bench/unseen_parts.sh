@@ -2,7 +2,9 @@
 # Meshes parts nobody tuned plaster for, at their default size: the CAD demos shipped with gmsh
 # (gmsh-doc: every .geo and STEP file, tessellated by gmsh into STL), OpenCASCADE's sample STLs
 # and its sample CAD files (BREP, STEP, IGES: chairs, cookers, nuts, screws, a crank arm…,
-# tessellated by gmsh the same way), and scan-like organic solids (organic_parts.py: dense
+# tessellated by gmsh the same way), small machined parts drawn for it in cad_parts/ (brackets,
+# blocks and a disc with holes, chamfers and fillets from 0.3 to 3, tessellated the same way),
+# and scan-like organic solids (organic_parts.py: dense
 # marching-cubes surfaces of noisy smooth shapes, one of genus 2). Prints one line per part: exit code, then hexes, layers,
 # min/mean scaled Jacobian, mean corner κ, boundary distance / diagonal, volume error and seconds
 # from the report (or the message for a refused input). Not a test: most demos are open surfaces or assemblies of solids
@@ -23,6 +25,9 @@ cp "$demos"/*.geo .
 for f in "$demos"/*.gz; do zcat "$f" > "$(basename "${f%.gz}")"; done
 for src in *.geo *.step *.stp; do
   [ -e "$src" ] && timeout 120 gmsh -2 "$src" -format stl -o "${src%.*}.stl" -v 0 > /dev/null 2>&1
+done
+for f in "$here"/cad_parts/*.geo; do
+  timeout 120 gmsh -2 "$f" -format stl -o "cad_$(basename "${f%.geo}").stl" -v 0 > /dev/null 2>&1
 done
 for f in "$occ"/*.stl; do [ -e "$f" ] && cp "$f" "occ_$(basename "$f")"; done
 for f in "$occ_cad"/occ/*.brep "$occ_cad"/step/*.step "$occ_cad"/iges/*.iges; do
