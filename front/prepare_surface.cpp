@@ -163,6 +163,7 @@ WallThickness wall_thickness(const CgalMesh& m, double size) {
   }
   return w;
 }
+
 // The feature curves of m: chains of feature edges between vertices with other than two
 // feature edges (or closed loops), also ended where they turn by more than 45°.
 std::vector<std::vector<CEdge>> feature_chains(const CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature) {
@@ -228,12 +229,12 @@ constexpr double kStripTurn = 100 * CGAL_PI / 180;  ///< most a dropped strip's 
 // Unmarks feature curves that run closer than `gap` to another curve (they do not meet) over at
 // least half their length, bounding a strip narrower than the remesher's edges whose triangles
 // would span it as slivers: a chamfer or an edge break (a 40 × 30 × 10 block's 0.3 chamfers at
-// h 2.27: 87 triangles under 10°, the mesh's minimum scaled Jacobian 0.013). Only strips whose two curves bend the surface
-// the same way and together by at most kStripTurn (a step's bend opposite ways, a thin blade's
-// end 180°), and not a curve with close curves on both sides: that is a band of narrow strips,
-// the part's shape at h (a coarse tube's facets). Of a pair the curve that bends the surface
-// least goes first; the other, no longer close, stays. Dropping a curve moves the surface by
-// less than the strip's width. Returns how many edges were unmarked.
+// h 2.27: 87 triangles under 10°, the mesh's minimum scaled Jacobian 0.013). Only strips whose
+// two curves bend the surface the same way and together by at most kStripTurn (a step's bend
+// opposite ways, a thin blade's end 180°), and not a curve with close curves on both sides:
+// that is a band of narrow strips, the part's shape at h (a coarse tube's facets). Of a pair the
+// curve that bends the surface least goes first; the other, no longer close, stays. Dropping a
+// curve moves the surface by about half the strip's width. Returns how many edges were unmarked.
 std::size_t drop_close_feature_curves(const CgalMesh& m, CgalMesh::Property_map<CEdge, bool>& feature, double gap) {
   using Segment = Kernel::Segment_3;
   const std::vector<std::vector<CEdge>> chains = feature_chains(m, feature);
