@@ -26,8 +26,16 @@ for f in "$demos"/*.gz; do zcat "$f" > "$(basename "${f%.gz}")"; done
 for src in *.geo *.step *.stp; do
   [ -e "$src" ] && timeout 120 gmsh -2 "$src" -format stl -o "${src%.*}.stl" -v 0 > /dev/null 2>&1
 done
+# A part drawn at several edge sizes lists them in a line "// edge: …" (its parameter `edge`).
 for f in "$here"/cad_parts/*.geo; do
-  timeout 120 gmsh -2 "$f" -format stl -o "cad_$(basename "${f%.geo}").stl" -v 0 > /dev/null 2>&1
+  name=cad_$(basename "${f%.geo}")
+  edges=$(sed -n 's|^// edge: ||p' "$f")
+  if [ -z "$edges" ]; then
+    timeout 120 gmsh -2 "$f" -format stl -o "$name.stl" -v 0 > /dev/null 2>&1
+  fi
+  for e in $edges; do
+    timeout 120 gmsh -2 "$f" -setnumber edge "$e" -format stl -o "${name}_$e.stl" -v 0 > /dev/null 2>&1
+  done
 done
 for f in "$occ"/*.stl; do [ -e "$f" ] && cp "$f" "occ_$(basename "$f")"; done
 for f in "$occ_cad"/occ/*.brep "$occ_cad"/step/*.step "$occ_cad"/iges/*.iges; do

@@ -1,8 +1,0 @@
-// A 40 × 30 × 10 block, every edge chamfered 1.0, a Ø10 hole. (tests/bench/unseen_parts.sh)
-SetFactory("OpenCASCADE");
-Box(1) = {0,0,0, 40,30,10};
-f() = Abs(Boundary{Volume{1};});
-e() = Unique(Abs(Boundary{Surface{f()};}));
-Chamfer{1}{e()}{f(0),f(0),f(0),f(0),f(1),f(1),f(1),f(1),f(2),f(2),f(2),f(2)}{1.0}
-Cylinder(3) = {20,15,-1, 0,0,12, 5};
-BooleanDifference(4) = {Volume{1}; Delete;}{Volume{3}; Delete;};

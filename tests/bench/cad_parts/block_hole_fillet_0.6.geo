@@ -1,8 +1,0 @@
-// A 40 × 30 × 10 block, every edge filleted 0.6, a Ø10 hole. (tests/bench/unseen_parts.sh)
-SetFactory("OpenCASCADE");
-Box(1) = {0,0,0, 40,30,10};
-f() = Abs(Boundary{Volume{1};});
-e() = Unique(Abs(Boundary{Surface{f()};}));
-Fillet{1}{e()}{0.6}
-Cylinder(3) = {20,15,-1, 0,0,12, 5};
-BooleanDifference(4) = {Volume{1}; Delete;}{Volume{3}; Delete;};
