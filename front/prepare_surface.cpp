@@ -234,21 +234,23 @@ constexpr double kStripTurn = 100 * CGAL_PI / 180;  ///< most a dropped strip's 
 // opposite ways, a thin blade's end 180°), and not a curve with close curves on both sides:
 // that is a band of narrow strips, the part's shape at h (a coarse tube's facets). Of a pair the
 // curve that bends the surface least goes first; the other, no longer close, stays. Dropping a
-// curve moves the surface by about half the strip's width. Returns how many edges were unmarked.
-std::size_t drop_close_feature_curves(const CgalMesh& m, CgalMesh::Property_map<CEdge, bool>& feature, double gap) {
+// curve moves the surface by about half the strip's width. Returns the edges of the curves to
+// treat as smooth (the caller unmarks them, or only counts them).
+std::vector<CEdge> strip_curve_edges(const CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature,
+                                     double gap) {
   using Segment = Kernel::Segment_3;
   const std::vector<std::vector<CEdge>> chains = feature_chains(m, feature);
-  std::vector<int> chain_of(m.number_of_edges(), -1);
   std::vector<Segment> segments;
-  std::vector<CEdge> segment_edge;
+  std::vector<int> chain_of_segment;
   for (std::size_t c = 0; c < chains.size(); ++c)
     for (CEdge e : chains[c]) {
-      chain_of[e] = static_cast<int>(c);
       segments.emplace_back(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1)));
-      segment_edge.push_back(e);
+      chain_of_segment.push_back(static_cast<int>(c));
     }
-  if (segments.empty()) return 0;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, std::vector<Segment>::const_iterator>>>;
+  std::vector<CEdge> edges;
+  if (segments.empty()) return edges;
+  using Primitive = CGAL::AABB_segment_primitive<Kernel, std::vector<Segment>::const_iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
   const Tree tree(segments.cbegin(), segments.cend());
   // Chains that share a vertex meet at a corner, where they are close by nature: not counted.
   std::vector<std::vector<int>> chains_at(m.number_of_vertices());
@@ -261,10 +263,11 @@ std::size_t drop_close_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
   // The surface's turn at e: positive where it is convex (outward normals).
   const auto turn = [&](CEdge e) {
     const auto h = m.halfedge(e);
-    const auto normal = [&](CgalMesh::Halfedge_index g) { return PMP::compute_face_normal(m.face(g), m); };
-    const double angle = std::acos(std::clamp(normal(h) * normal(m.opposite(h)), -1.0, 1.0));
+    const auto first = PMP::compute_face_normal(m.face(h), m);
+    const auto second = PMP::compute_face_normal(m.face(m.opposite(h)), m);
+    const double angle = std::acos(std::clamp(first * second, -1.0, 1.0));
     const auto apex = m.point(m.target(m.next(m.opposite(h)))) - m.point(m.source(h));
-    return apex * normal(h) < 0 ? angle : -angle;
+    return apex * first < 0 ? angle : -angle;
   };
   std::vector<double> mean_turn(chains.size(), 0);
   std::vector<std::pair<double, std::size_t>> order;  // (mean |turn|, chain)
@@ -275,12 +278,14 @@ std::size_t drop_close_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
   }
   std::sort(order.begin(), order.end());
   std::vector<char> dropped(chains.size(), 0);
-  std::size_t unmarked = 0;
   std::vector<Tree::Primitive_id> near;
   for (const auto& [least_turn, c] : order) {
     std::vector<int> met;  // chains with a vertex on c (c among them)
     for (CEdge e : chains[c])
-      for (int k = 0; k < 2; ++k) met.insert(met.end(), chains_at[m.vertex(e, k)].begin(), chains_at[m.vertex(e, k)].end());
+      for (int k = 0; k < 2; ++k) {
+        const std::vector<int>& at = chains_at[m.vertex(e, k)];
+        met.insert(met.end(), at.begin(), at.end());
+      }
     std::sort(met.begin(), met.end());
     met.erase(std::unique(met.begin(), met.end()), met.end());
     // Length of c with another curve close on one side of it, and on both: a curve between two
@@ -304,7 +309,7 @@ std::size_t drop_close_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
       // whether one that stays is close.
       bool first_side = false, second_side = false, kept_close = false;
       for (const auto& id : near) {
-        const int other = chain_of[segment_edge[static_cast<std::size_t>(id - segments.cbegin())]];
+        const int other = chain_of_segment[static_cast<std::size_t>(id - segments.cbegin())];
         if (std::binary_search(met.begin(), met.end(), other)) continue;
         // A chamfer's or edge break's two curves bend the same way and together by less than
         // about a right angle; a step's bend opposite ways and a thin blade's end by 180°.
@@ -323,10 +328,9 @@ std::size_t drop_close_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
     const double length = chain_length(m, chains[c]);
     if (close < 0.5 * length || close_both >= 0.5 * length) continue;
     dropped[c] = 1;
-    for (CEdge e : chains[c]) feature[e] = false;
-    unmarked += chains[c].size();
+    edges.insert(edges.end(), chains[c].begin(), chains[c].end());
   }
-  return unmarked;
+  return edges;
 }
 
 // Smallest angle of the triangle (a, b, c), in radians.
@@ -411,7 +415,7 @@ void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> fe
 // Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
 // (marked again on the result). With `drop_short_curves`, feature curves shorter than `size`
 // are treated as smooth first, and with options.drop_close_curves those on strips narrower than
-// kCloseCurveGap·size (drop_close_feature_curves); returns how many edges each concerns.
+// kCloseCurveGap·size (strip_curve_edges); returns how many edges each concerns.
 struct Remeshed {
   std::size_t short_curve_edges = 0;  ///< unmarked by drop_short_curves
   std::size_t close_curve_edges = 0;  ///< on strips narrower than kCloseCurveGap h (unmarked if asked)
@@ -420,14 +424,10 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
                         const SurfaceOptions& options, bool drop_short_curves) {
   Remeshed r;
   r.short_curve_edges = drop_short_curves ? drop_short_feature_curves(m, feature, size) : 0;
-  if (options.drop_close_curves) {
-    r.close_curve_edges = drop_close_feature_curves(m, feature, kCloseCurveGap * size);
-  } else {  // only counted, on a copy of the marks
-    auto probe = m.add_property_map<CEdge, bool>("e:close_probe", false).first;
-    for (CEdge e : m.edges()) probe[e] = feature[e];
-    r.close_curve_edges = drop_close_feature_curves(m, probe, kCloseCurveGap * size);
-    m.remove_property_map(probe);
-  }
+  const std::vector<CEdge> strips = strip_curve_edges(m, feature, kCloseCurveGap * size);
+  r.close_curve_edges = strips.size();
+  if (options.drop_close_curves)
+    for (CEdge e : strips) feature[e] = false;
   // Feature edges are constrained: split and collapsed along their curve but never flipped or
   // smoothed, and feature corners (not exactly two feature edges) stay. Long feature edges are
   // split first so the remesher can treat them like others. (relax_constraints, which slides
@@ -526,8 +526,10 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
     if (folded) {
       CgalMesh retry = unremeshed;
       auto retry_feature = retry.property_map<CEdge, bool>("e:feature").first;
-      if (const std::size_t smoothed = remesh_to_size(retry, retry_feature, out.size, options, true).short_curve_edges;
-          smoothed > 0 && !PMP::does_self_intersect(retry)) {
+      if (const Remeshed remeshed = remesh_to_size(retry, retry_feature, out.size, options, true);
+          remeshed.short_curve_edges > 0 && !PMP::does_self_intersect(retry)) {
+        const std::size_t smoothed = remeshed.short_curve_edges;
+        out.close_curve_edges = remeshed.close_curve_edges;
         m = std::move(retry);
         feature = m.property_map<CEdge, bool>("e:feature").first;
         folded = false;

@@ -344,7 +344,8 @@ MeshResult mesh_at_size_smoothing_strips(const SurfaceMesh& input, const front::
     return a.volume <= std::max(b.volume, kAccuracyLimit.volume) &&
            a.distance <= std::max(b.distance, kAccuracyLimit.distance);
   };
-  const double gain = second ? second->optimisation.min_scaled_jacobian_after - first.optimisation.min_scaled_jacobian_after : 0;
+  const double first_min = first.optimisation.min_scaled_jacobian_after;
+  const double gain = second ? second->optimisation.min_scaled_jacobian_after - first_min : 0;
   if (!(gain >= kStripGain) || !no_worse(accuracy(*second), accuracy(first))) {
     const double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     first.seconds.push_back({"strips trial", all - first_seconds});
@@ -353,7 +354,7 @@ MeshResult mesh_at_size_smoothing_strips(const SurfaceMesh& input, const front::
   second->warnings.push_back(fmt::format("{}: feature curves on strips narrower than 0.3 h (chamfers, edge breaks; {} "
                                          "input edges) were treated as smooth: with them the minimum scaled Jacobian "
                                          "was {:.3f}",
-                                         name, first.close_curve_edges, first.optimisation.min_scaled_jacobian_after));
+                                         name, first.close_curve_edges, first_min));
   second->seconds.push_back({"strips trial", first_seconds});
   return std::move(*second);
 }
