@@ -563,18 +563,23 @@ double bounding_diagonal(const SurfaceMesh& mesh) {
   return (hi - lo).norm();
 }
 
-double estimated_hexes(const SurfaceMesh& input, double size) {
+double enclosed_volume(const SurfaceMesh& surface) {
   double volume = 0;  // Σ of the signed tets from the origin to each face's triangle fan
-  for (auto f : input.faces()) {
+  for (auto f : surface.faces()) {
     OpenMesh::Vec3d first, previous;
     int k = 0;
-    for (auto u : input.fv_range(f)) {
-      const OpenMesh::Vec3d& p = input.point(u);
+    for (auto u : surface.fv_range(f)) {
+      const OpenMesh::Vec3d& p = surface.point(u);
       if (k == 0) first = p;
       else if (k >= 2) volume += OpenMesh::dot(first, OpenMesh::cross(previous, p)) / 6.0;
       previous = p, ++k;
     }
   }
+  return volume;
+}
+
+double estimated_hexes(const SurfaceMesh& input, double size) {
+  const double volume = enclosed_volume(input);
   return 4.0 * std::abs(volume) / (std::pow(size, 3) / (6.0 * std::sqrt(2.0)));
 }
 

@@ -42,6 +42,9 @@ double median_edge_length(const SurfaceMesh& mesh);
 /// The length of the diagonal of the surface's axis-aligned bounding box.
 double bounding_diagonal(const SurfaceMesh& mesh);
 
+/// Volume enclosed by a closed surface, signed: positive when its faces are oriented outward.
+double enclosed_volume(const SurfaceMesh& surface);
+
 /// Upper-end estimate of the hex count of a closed surface's mesh at size h: the enclosed volume
 /// in tets of edge h (h³/(6√2) each), 4 hexes per tet.
 double estimated_hexes(const SurfaceMesh& input, double size);

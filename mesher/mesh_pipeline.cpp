@@ -191,13 +191,23 @@ void descend_and_check(Raised& raised, const SurfaceMesh& input, const MeshOptio
   }
 }
 
+// How far a mesh at the default size is from the accuracy a user who did not choose h can
+// expect (issue 6's goals): |volume error| ≤ 1%, boundary ≤ 0.5% of the diagonal from the input.
+struct Accuracy {
+  double volume = 0, distance = 0;  ///< |volume error|; boundary distance / diagonal
+};
+constexpr Accuracy kAccuracyLimit{0.01, 0.005};
+bool within(const Accuracy& a, const Accuracy& bound) { return a.volume <= bound.volume && a.distance <= bound.distance; }
+
 // The whole pipeline at one size. `on_input`: closest points on `input`, for the front's mid and
 // centre nodes, the first layer's and the optimiser's sliding surface nodes (one AABB tree for
 // every stage and every size tried); `curves`: the input's feature curves, for the optimiser's
-// nodes on them.
+// nodes on them. `keep_within`: the accuracy a mesh must keep to be of use (a trial's); one
+// whose front is already well outside it is given up before any hex (SizeTooCoarse).
 MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector& on_input,
                         const front::FeatureCurves& curves, const MeshOptions& options, double size,
-                        const std::string& name, const Progress& progress) {
+                        const std::string& name, const Progress& progress,
+                        const std::optional<Accuracy>& keep_within = {}) {
   std::vector<StageSeconds> seconds;
   StageClock clock(seconds, progress);
   MeshResult base;
@@ -215,19 +225,32 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   base.bounding_diagonal = front::bounding_diagonal(input);
   std::vector<Vec3> points;
   front::Front outer = front::make_front(surface, points, &on_input);
-  if (!(options.surface.size > 0)) {
-    // A default size too coarse for a detail shows on the front, before any hex: the mesh's
-    // boundary faces are the front's quads, their nodes on the input, and sliding keeps them
-    // there, so the mesh ends as far from the input as the front or farther (front → mesh: the
-    // cone at h 0.4 0.064 → 0.071, the flange at 0.75 0.106 → 0.124, a gyroid 1.178 → 1.178,
-    // OpenCASCADE's TR12J at 13.0 6.53 → 6.88). Such a size is given up here, not after the whole
-    // pipeline (which took 22 s on TR12J at 13.0 before its check failed).
-    const double distance = front::two_sided_distance(front::front_quad_surface(outer, points), input, 0.1 * size);
+  if (!(options.surface.size > 0) || keep_within) {
+    // A default size (or a trial's surface) too coarse for a detail shows on the front, before
+    // any hex: the mesh's boundary faces are the front's quads, their nodes on the input, and
+    // sliding keeps them there, so the mesh ends as far from the input as the front or farther
+    // (front → mesh: the cone at h 0.4 0.064 → 0.071, the flange at 0.75 0.106 → 0.124, a gyroid
+    // 1.178 → 1.178, OpenCASCADE's TR12J at 13.0 6.53 → 6.88). Such a size is given up here, not
+    // after the whole pipeline (which took 22 s on TR12J at 13.0 before its check failed).
+    const SurfaceMesh front_surface = front::front_quad_surface(outer, points);
+    const double distance = front::two_sided_distance(front_surface, input, 0.1 * size);
     const double tolerance = boundary_tolerance(base.bounding_diagonal, size);
     if (distance > tolerance)
       throw SizeTooCoarse(fmt::format("{}: the front is {:.4g} from the input surface (tolerance {:.4g}) before "
                                       "any hex: the part has curves too tight for size {:.4g}",
                                       name, distance, tolerance, size));
+    // The same for accuracy: where a mesh was off, its front was off too, by much the same
+    // (boundary / diagonal, mesh vs front: gmsh's boolean demo 0.84/0.82%, a cooker 2.4/1.8%;
+    // volume: a chamfered disc 2.0/2.3%), though near the limits the optimiser's sliding moved the
+    // boundary either way by up to a third (a filleted pocket 0.58 → 0.54%, an L-bracket
+    // 0.51 → 0.72%): a front 1.5× outside the bound gives a mesh outside it.
+    if (keep_within && base.input_volume != 0 && base.bounding_diagonal > 0) {
+      const double volume_error = front::enclosed_volume(front_surface) / base.input_volume - 1;
+      const Accuracy a{std::abs(volume_error), distance / base.bounding_diagonal};
+      if (!within(a, {1.5 * keep_within->volume, 1.5 * keep_within->distance}))
+        throw SizeTooCoarse(fmt::format("{}: the front is {:.2g}% of the diagonal from the input and its volume {:+.2g}% "
+                                        "off before any hex", name, 100 * a.distance, 100 * volume_error));
+    }
   }
 
   clock.start("layers");
@@ -297,15 +320,9 @@ double volume_error(const MeshResult& r) {
 }
 
 namespace {
-// How far a mesh at the default size is from the accuracy a user who did not choose h can
-// expect (issue 6's goals): |volume error| ≤ 1%, boundary ≤ 0.5% of the diagonal from the input.
-struct Accuracy {
-  double volume = 0, distance = 0;  ///< |volume error|; boundary distance / diagonal
-};
 Accuracy accuracy(const MeshResult& r) {
   return {std::abs(volume_error(r)), r.bounding_diagonal > 0 ? r.boundary_distance / r.bounding_diagonal : 0.0};
 }
-constexpr Accuracy kAccuracyLimit{0.01, 0.005};
 constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside the limits
 
 // mesh_at_size, and where its minimum scaled Jacobian is poor (below kPoorMinimum) on a surface
@@ -329,24 +346,24 @@ MeshResult mesh_at_size_smoothing_strips(const SurfaceMesh& input, const front::
   const double first_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   MeshOptions smoothing = options;
   smoothing.surface.drop_close_curves = true;
+  // Kept only as accurate as the first, or within the limits (so its front is checked for that).
+  const Accuracy first_accuracy = accuracy(first);
+  const Accuracy bound{std::max(first_accuracy.volume, kAccuracyLimit.volume),
+                       std::max(first_accuracy.distance, kAccuracyLimit.distance)};
   std::optional<MeshResult> second;
   try {
     second = mesh_at_size(input, on_input, curves, smoothing, size, name,
                           progress ? Progress([&](const std::string& stage, double f) {
                             progress(fmt::format("{:<8} (strips smoothed)", stage), f);
                           })
-                                   : Progress());
-  } catch (const MeshingFailure&) {  // no valid mesh this way: the first stands
+                                   : Progress(),
+                          bound);
+  } catch (const MeshingFailure&) {  // no valid mesh this way (or too far off): the first stands
   } catch (const InputError&) {     // over --max-hexes this way: the same
   }
-  // a as accurate as b, or within the limits
-  const auto no_worse = [](const Accuracy& a, const Accuracy& b) {
-    return a.volume <= std::max(b.volume, kAccuracyLimit.volume) &&
-           a.distance <= std::max(b.distance, kAccuracyLimit.distance);
-  };
   const double first_min = first.optimisation.min_scaled_jacobian_after;
   const double gain = second ? second->optimisation.min_scaled_jacobian_after - first_min : 0;
-  if (!(gain >= kStripGain) || !no_worse(accuracy(*second), accuracy(first))) {
+  if (!(gain >= kStripGain) || !within(accuracy(*second), bound)) {
     const double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     first.seconds.push_back({"strips trial", all - first_seconds});
     return first;
