@@ -7,7 +7,8 @@
 # and scan-like organic solids (organic_parts.py: dense
 # marching-cubes surfaces of noisy smooth shapes, one of genus 2). Prints one line per part: exit code, then hexes, layers,
 # min/mean scaled Jacobian, mean corner κ, boundary distance / diagonal, volume error and seconds
-# from the report (or the message for a refused input). Not a test: most demos are open surfaces or assemblies of solids
+# from the report (or the message for a refused input), and at the end how many parts reach each of
+# issue 6's goals. Not a test: most demos are open surfaces or assemblies of solids
 # sharing faces, which plaster refuses with exit 2, and that is the point of running them too.
 #   tests/bench/unseen_parts.sh [BUILD_DIR] [WORK_DIR]
 set -uo pipefail
@@ -45,6 +46,7 @@ for f in "$occ_cad"/occ/*.brep "$occ_cad"/step/*.step "$occ_cad"/iges/*.iges; do
 done
 /usr/bin/python3 "$here/organic_parts.py" . || echo "organic_parts.py failed (needs python3-vtk9)"
 printf '%-28s %4s %8s %6s %7s %7s %7s %9s %8s %7s\n' part exit hexes layers min_sj mean_sj kappa dist/diag vol_err seconds
+meshed=()  # reports of the parts meshed in this run
 for stl in *.stl; do
   name=${stl%.stl}
   start=$(date +%s.%N)
@@ -52,6 +54,7 @@ for stl in *.stl; do
   code=$?
   seconds=$(echo "$(date +%s.%N) - $start" | bc)
   if [ $code = 0 ]; then
+    meshed+=("$name.json")
     python3 - "$name" "$code" "$seconds" <<'EOF'
 import json, sys
 name, code, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
@@ -66,3 +69,15 @@ EOF
   fi
   rm -f "$name.vtu"
 done
+# Against issue 6's goals: how many of the meshed parts reach each (the minimum to the 3rd digit).
+python3 - "${meshed[@]}" <<'EOF'
+import json, sys
+reports = [json.load(open(f)) for f in sys.argv[1:]]
+def count(test): return sum(1 for r in reports if test(r))
+print(f"{len(reports)} meshed: min SJ >= 0.3 on {count(lambda r: round(r['min_scaled_jacobian'], 3) >= 0.3)}, "
+      f"mean SJ >= 0.75 on {count(lambda r: r['mean_scaled_jacobian'] >= 0.75)}, "
+      f"mean corner kappa <= 3.5 on {count(lambda r: r['mean_corner_condition'] <= 3.5)}, "
+      f"boundary <= 0.5% of the diagonal on {count(lambda r: r['check']['boundary_distance_over_diagonal'] <= 0.005)}, "
+      f"volume within 1% on {count(lambda r: abs(r['check']['volume_error']) <= 0.01)}; "
+      f"{sum(r['seconds']['total'] for r in reports):.0f} s in all")
+EOF
