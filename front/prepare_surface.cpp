@@ -164,8 +164,14 @@ WallThickness wall_thickness(const CgalMesh& m, double size) {
   return w;
 }
 
+// Whether a feature curve turns by more than 45° from direction `in` to `out`: a corner, as a
+// part's edges bend smoothly at the scale of its mesh (or meet at junctions); a noisy crease zigzags.
+bool turns_sharply(const Kernel::Vector_3& in, const Kernel::Vector_3& out) {
+  return in * out < std::cos(CGAL_PI / 4) * std::sqrt(in.squared_length() * out.squared_length());
+}
+
 // The feature curves of m: chains of feature edges between vertices with other than two
-// feature edges (or closed loops), also ended where they turn by more than 45°.
+// feature edges (or closed loops), also ended where they turn sharply.
 std::vector<std::vector<CEdge>> feature_chains(const CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature) {
   std::vector<int> degree(m.number_of_vertices(), 0);
   for (CEdge e : m.edges())
@@ -185,11 +191,8 @@ std::vector<std::vector<CEdge>> feature_chains(const CgalMesh& m, const CgalMesh
         for (auto g : CGAL::halfedges_around_source(m.target(h), m))
           if (feature[m.edge(g)] && m.edge(g) != m.edge(h)) next = g;
         if (next == CgalMesh::null_halfedge() || seen[m.edge(next)]) break;  // closed loop
-        // A turn of more than 45° ends the curve too: a part's edges bend smoothly at the scale
-        // of its mesh (or meet at corners, which are junctions), a noisy crease zigzags.
-        const auto in = m.point(m.target(h)) - m.point(m.source(h));
-        const auto out = m.point(m.target(next)) - m.point(m.source(next));
-        if (in * out < std::cos(CGAL_PI / 4) * std::sqrt(in.squared_length() * out.squared_length())) break;
+        if (turns_sharply(m.point(m.target(h)) - m.point(m.source(h)), m.point(m.target(next)) - m.point(m.source(next))))
+          break;
         seen[m.edge(next)] = 1;
         chain.push_back(m.edge(next));
         h = next;
@@ -438,10 +441,19 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
   const double target = 1.05 * size;
   split_long_edges_evenly(m, feature, target);
   auto corner = m.add_property_map<CVertex, bool>("v:corner", false).first;
+  // Corners stay: where curves meet, and where one turns sharply between edges of at least h/2
+  // — collapsing such a vertex along its curve cuts the part's corner (a block's 0.3 chamfers
+  // meeting at a corner, at h 1.59: the corner of the top face gone, the mesh 0.38 from it, 0.74%
+  // of the diagonal). Shorter edges are a detail below h, as on a small round's coarse polygon
+  // (a cone's Ø0.6 tip at h 2.6), whose every vertex turns sharply: held, they left the hexes
+  // there poor (min scaled Jacobian 0.222 → 0.119).
   for (CVertex v : m.vertices()) {
-    int n = 0;
-    for (auto h : CGAL::halfedges_around_target(v, m)) n += feature[m.edge(h)];
-    corner[v] = n > 0 && n != 2;
+    std::vector<Kernel::Vector_3> in;  // the feature edges into v
+    for (auto h : CGAL::halfedges_around_target(v, m))
+      if (feature[m.edge(h)]) in.push_back(m.point(v) - m.point(m.source(h)));
+    const auto long_enough = [&](const Kernel::Vector_3& e) { return e.squared_length() >= 0.25 * size * size; };
+    corner[v] = !in.empty() && (in.size() != 2 || (turns_sharply(in[0], -in[1]) && long_enough(in[0]) &&
+                                                   long_enough(in[1])));
   }
   std::vector<CEdge> feature_edges;
   for (CEdge e : m.edges())

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -449,6 +450,26 @@ TEST(SurfacePreparation, AChamferNarrowerThanTheSizeIsSmoothedOverOnlyWhenAsked)
   EXPECT_GT(smallest_angle(smoothed.mesh), 20.0);
   EXPECT_LT(front::two_sided_distance(smoothed.mesh, block, 0.1), 0.42);
   EXPECT_EQ(front::count_self_intersections(smoothed.mesh), 0u);
+}
+
+TEST(SurfacePreparation, AFeatureCurveKeepsTheVertexWhereItTurnsSharply) {
+  // A 40 × 30 × 10 block with every edge chamfered 0.3, at h 1.6: the curve around each face
+  // turns 90° at the face's corners, where the corner triangles (35° from the chamfers) add no
+  // feature edge. Collapsed along its curve, such a vertex cut the block's corner: a CAD export
+  // of this block lost its corners' vertices (the nearest 1.2 away), its mesh 0.38 from them
+  // (0.74% of the diagonal). Every vertex of the block is such a corner: each must stay.
+  const SurfaceMesh block = test::chamfered_box(40, 30, 10, 0.3);
+  front::SurfaceOptions o;
+  o.size = 1.6;
+  const front::PreparedSurface s = front::prepare_surface(block, o, "block");
+  std::size_t lost = 0;
+  for (auto v : block.vertices()) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (auto w : s.mesh.vertices()) nearest = std::min(nearest, (s.mesh.point(w) - block.point(v)).norm());
+    lost += nearest > 1e-9;
+  }
+  EXPECT_EQ(lost, 0u);
+  EXPECT_LT(front::two_sided_distance(s.mesh, block, 0.1), 0.05);
 }
 
 TEST(SurfacePreparation, AStepOrABandOfNarrowFacetsIsNotAStripToSmoothOver) {

@@ -52,6 +52,57 @@ SurfaceMesh faceted_box(double x, double y, double z) {
   return m;
 }
 
+SurfaceMesh chamfered_box(double x, double y, double z, double c) {
+  const Eigen::Vector3d size(x, y, z);
+  // At each box corner (bit k of `corner` set: the far end along axis k), the vertex on the face
+  // normal to axis k: c in from the corner along the other two axes.
+  SurfaceMesh m;
+  std::array<std::array<SurfaceMesh::VertexHandle, 3>, 8> vertex;
+  const auto far = [](int corner, int axis) { return (corner >> axis & 1) != 0; };
+  for (int corner = 0; corner < 8; ++corner)
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d p;
+      for (int a = 0; a < 3; ++a) {
+        const double inset = a == k ? 0 : c;
+        p(a) = far(corner, a) ? size(a) - inset : inset;
+      }
+      vertex[corner][k] = m.add_vertex({p.x(), p.y(), p.z()});
+    }
+  // Each facet's vertices in order around its centre, counter-clockwise seen from outside (the
+  // box is convex: outside is away from its centre).
+  const Eigen::Vector3d middle = size / 2;
+  const auto add_facet = [&](std::vector<SurfaceMesh::VertexHandle> face) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (auto v : face) centre += Eigen::Vector3d(m.point(v).data()) / static_cast<double>(face.size());
+    const Eigen::Vector3d out = (centre - middle).normalized();
+    const Eigen::Vector3d u = (Eigen::Vector3d(m.point(face[0]).data()) - centre).normalized(), w = out.cross(u);
+    const auto angle = [&](SurfaceMesh::VertexHandle v) {
+      const Eigen::Vector3d d = Eigen::Vector3d(m.point(v).data()) - centre;
+      return std::atan2(d.dot(w), d.dot(u));
+    };
+    std::sort(face.begin(), face.end(), [&](auto a, auto b) { return angle(a) < angle(b); });
+    m.add_face(face);
+  };
+  for (int k = 0; k < 3; ++k)
+    for (int side = 0; side < 2; ++side) {  // the face normal to axis k
+      std::vector<SurfaceMesh::VertexHandle> face;
+      for (int corner = 0; corner < 8; ++corner)
+        if (far(corner, k) == (side == 1)) face.push_back(vertex[corner][k]);
+      add_facet(face);
+    }
+  for (int j = 0; j < 3; ++j)  // the chamfers along axis j: between the faces normal to k and l
+    for (int sides = 0; sides < 4; ++sides) {
+      const int k = (j + 1) % 3, l = (j + 2) % 3;
+      std::vector<SurfaceMesh::VertexHandle> face;
+      for (int corner = 0; corner < 8; ++corner)
+        if (far(corner, k) == ((sides & 1) != 0) && far(corner, l) == ((sides & 2) != 0))
+          face.insert(face.end(), {vertex[corner][k], vertex[corner][l]});
+      add_facet(face);
+    }
+  for (int corner = 0; corner < 8; ++corner) add_facet({vertex[corner].begin(), vertex[corner].end()});
+  return m;
+}
+
 SurfaceMesh turned_inside_out(const SurfaceMesh& surface) {
   SurfaceMesh m;
   for (auto v : surface.vertices()) m.add_vertex(surface.point(v));

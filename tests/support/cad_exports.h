@@ -21,6 +21,11 @@ SurfaceMesh faceted_cylinder(double radius, double length, int sides = 48);
 /// A closed, outward-oriented box [0, x] × [0, y] × [0, z] of 12 triangles, two per face.
 SurfaceMesh faceted_box(double x, double y, double z);
 
+/// A closed, outward-oriented box [0, x] × [0, y] × [0, z] with every edge chamfered by `c`
+/// (45°, legs c) and every corner cut by the triangle where three chamfers meet: 26 flat
+/// polygons (6 faces, 12 chamfers, 8 corner triangles), as a CAD export of a machined block.
+SurfaceMesh chamfered_box(double x, double y, double z, double c);
+
 /// The same surface with every face reversed (as some exporters write a part).
 SurfaceMesh turned_inside_out(const SurfaceMesh& surface);
 
