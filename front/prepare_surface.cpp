@@ -25,6 +25,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -447,13 +448,13 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
   // of the diagonal). Shorter edges are a detail below h, as on a small round's coarse polygon
   // (a cone's Ø0.6 tip at h 2.6), whose every vertex turns sharply: held, they left the hexes
   // there poor (min scaled Jacobian 0.222 → 0.119).
+  const auto long_enough = [&](const Kernel::Vector_3& e) { return e.squared_length() >= 0.25 * size * size; };
   for (CVertex v : m.vertices()) {
-    std::vector<Kernel::Vector_3> in;  // the feature edges into v
+    int n = 0;
+    std::array<Kernel::Vector_3, 2> in;  // the first two feature edges into v
     for (auto h : CGAL::halfedges_around_target(v, m))
-      if (feature[m.edge(h)]) in.push_back(m.point(v) - m.point(m.source(h)));
-    const auto long_enough = [&](const Kernel::Vector_3& e) { return e.squared_length() >= 0.25 * size * size; };
-    corner[v] = !in.empty() && (in.size() != 2 || (turns_sharply(in[0], -in[1]) && long_enough(in[0]) &&
-                                                   long_enough(in[1])));
+      if (feature[m.edge(h)] && n++ < 2) in[n - 1] = m.point(v) - m.point(m.source(h));
+    corner[v] = n > 0 && (n != 2 || (turns_sharply(in[0], -in[1]) && long_enough(in[0]) && long_enough(in[1])));
   }
   std::vector<CEdge> feature_edges;
   for (CEdge e : m.edges())
