@@ -433,9 +433,9 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
   if (options.drop_close_curves)
     for (CEdge e : strips) feature[e] = false;
   // Feature edges are constrained: split and collapsed along their curve but never flipped or
-  // smoothed, and feature corners (not exactly two feature edges) stay. Long feature edges are
-  // split first so the remesher can treat them like others. (relax_constraints, which slides
-  // feature vertices, moved them off a CAD cylinder's rims by 0.5 h in CGAL 5.5.)
+  // smoothed, and feature corners (see below) stay. Long feature edges are split first so the
+  // remesher can treat them like others. (relax_constraints, which slides feature vertices,
+  // moved them off a CAD cylinder's rims by 0.5 h in CGAL 5.5.)
   // CGAL splits edges above 4/3 and collapses below 4/5 of its target. Aiming it at 1.05 h puts
   // the split threshold at 1.4 h, the top of the band users judge ([0.7 h, 1.4 h]); at h itself
   // the uncollapsible short edges left 6% of a CAD part's edges below 0.7 h.

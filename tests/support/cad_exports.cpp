@@ -71,13 +71,14 @@ SurfaceMesh chamfered_box(double x, double y, double z, double c) {
   // Each facet's vertices in order around its centre, counter-clockwise seen from outside (the
   // box is convex: outside is away from its centre).
   const Eigen::Vector3d middle = size / 2;
+  const auto at = [&](SurfaceMesh::VertexHandle v) { return Eigen::Vector3d(m.point(v).data()); };
   const auto add_facet = [&](std::vector<SurfaceMesh::VertexHandle> face) {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (auto v : face) centre += Eigen::Vector3d(m.point(v).data()) / static_cast<double>(face.size());
+    for (auto v : face) centre += at(v) / static_cast<double>(face.size());
     const Eigen::Vector3d out = (centre - middle).normalized();
-    const Eigen::Vector3d u = (Eigen::Vector3d(m.point(face[0]).data()) - centre).normalized(), w = out.cross(u);
+    const Eigen::Vector3d u = (at(face[0]) - centre).normalized(), w = out.cross(u);
     const auto angle = [&](SurfaceMesh::VertexHandle v) {
-      const Eigen::Vector3d d = Eigen::Vector3d(m.point(v).data()) - centre;
+      const Eigen::Vector3d d = at(v) - centre;
       return std::atan2(d.dot(w), d.dot(u));
     };
     std::sort(face.begin(), face.end(), [&](auto a, auto b) { return angle(a) < angle(b); });
