@@ -416,6 +416,53 @@ void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> fe
   }
 }
 
+// The angle at p between the directions to a and b, in radians.
+double angle_at(const Point& p, const Point& a, const Point& b) {
+  const Kernel::Vector_3 u = a - p, v = b - p;
+  return std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v);
+}
+
+// Flips every edge that is not marked in `feature` and not locally Delaunay (the two angles
+// opposite it sum to more than π) to the other diagonal of its two triangles, where that one is
+// Delaunay and the flip makes no crease sharper than `feature_angle` nor folds a triangle over
+// (Lawson's flips on a surface). CGAL's isotropic remeshing flips for valence only, and
+// angle_and_area_smoothing flips only together with area smoothing: a strip narrower than h
+// between two feature curves (a chamfer) kept diagonals running along it, triangles with a 170°
+// angle whose 6° corners became hexes of scaled Jacobian 0.125 (a block with 0.8 chamfers at
+// h 3.96). The vertices stay on the input, and a flip moves the surface only inside the quad of
+// its two triangles (not at all where they are coplanar, as on a chamfer).
+void flip_to_delaunay(CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature, double feature_angle) {
+  const double crease = std::cos(feature_angle * CGAL_PI / 180);
+  const auto delaunay = [](double opposite_sum) { return opposite_sum <= CGAL_PI + 1e-9; };
+  std::vector<CEdge> stack(m.edges().begin(), m.edges().end());
+  std::vector<char> stacked(m.num_edges(), 1);  // by index, removed edges included
+  // Each flip strictly raises the smallest angle of a planar quad; on a curved one a cap
+  // guarantees the end.
+  for (std::size_t budget = 10 * stack.size(); !stack.empty() && budget > 0; --budget) {
+    const CEdge e = stack.back();
+    stack.pop_back();
+    stacked[e.idx()] = 0;
+    if (feature[e] || m.is_border(e)) continue;
+    // Faces (v0, v1, v2) and (v1, v0, v3); flipped: (v2, v0, v3) and (v3, v1, v2).
+    const auto h = m.halfedge(e), o = m.opposite(h);
+    const CVertex v0 = m.source(h), v1 = m.target(h), v2 = m.target(m.next(h)), v3 = m.target(m.next(o));
+    if (v2 == v3 || CGAL::halfedge(v2, v3, m).second) continue;
+    const Point &p0 = m.point(v0), &p1 = m.point(v1), &p2 = m.point(v2), &p3 = m.point(v3);
+    if (delaunay(angle_at(p2, p0, p1) + angle_at(p3, p1, p0)) || !delaunay(angle_at(p0, p3, p2) + angle_at(p1, p2, p3)))
+      continue;
+    const Kernel::Vector_3 old_normal = CGAL::cross_product(p1 - p0, p2 - p0) + CGAL::cross_product(p0 - p1, p3 - p1);
+    const Kernel::Vector_3 c = CGAL::cross_product(p0 - p2, p3 - p2), d = CGAL::cross_product(p1 - p3, p2 - p3);
+    if (!(c * old_normal > 0 && d * old_normal > 0 && c * d > crease * std::sqrt(c.squared_length() * d.squared_length())))
+      continue;
+    CGAL::Euler::flip_edge(h, m);
+    for (auto g : {m.next(h), m.prev(h), m.next(o), m.prev(o)})
+      if (const CEdge n = m.edge(g); !stacked[n.idx()]) {
+        stacked[n.idx()] = 1;
+        stack.push_back(n);
+      }
+  }
+}
+
 // Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
 // (marked again on the result). With `drop_short_curves`, feature curves shorter than `size`
 // are treated as smooth first, and with options.drop_close_curves those on strips narrower than
@@ -467,7 +514,8 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
                                .number_of_relaxation_steps(3));
   // Feature vertices never move, so interior vertices can end up close to a feature curve and
   // leave slivers along it (a cube at h = 1: 1.5% of triangles under 30°, the worst 11°).
-  // Angle smoothing with Delaunay flips (projected back onto the input) removes them.
+  // Delaunay flips, then angle smoothing (projected back onto the input) remove them.
+  flip_to_delaunay(m, feature, options.feature_angle);
   auto on_feature = m.add_property_map<CVertex, bool>("v:on_feature", false).first;
   for (CEdge e : m.edges())
     if (feature[e]) on_feature[m.vertex(e, 0)] = on_feature[m.vertex(e, 1)] = true;

@@ -434,13 +434,13 @@ TEST(SurfacePreparation, AScansNoiseIsNotKeptAsSharpEdges) {
 }
 
 TEST(SurfacePreparation, AChamferNarrowerThanTheSizeIsSmoothedOverOnlyWhenAsked) {
-  // A 40 × 10 × 40 block with one edge chamfered 0.3 × 0.3 (a strip 0.42 wide) at h 3: its two
-  // feature curves are 0.14 h apart, and the remesher fills the strip with slivers. Asked to,
+  // A 40 × 10 × 40 block with one edge chamfered 0.3 × 0.3 (a strip 0.42 wide) at h 1.6: its two
+  // feature curves are 0.26 h apart, and the remesher fills the strip with slivers. Asked to,
   // it treats one of them as smooth: no sliver is left, and the surface moves by less than the
   // strip's width.
   const SurfaceMesh block = test::extruded_polygon({{0, 0}, {40, 0}, {40, 9.7}, {39.7, 10}, {0, 10}}, 40);
   front::SurfaceOptions o;
-  o.size = 3;
+  o.size = 1.6;
   const front::PreparedSurface kept = front::prepare_surface(block, o, "block");
   EXPECT_EQ(kept.close_curve_edges, 1u);  // one of the chamfer's two curves (a single input edge)
   EXPECT_LT(smallest_angle(kept.mesh), 15.0);
@@ -469,6 +469,29 @@ TEST(SurfacePreparation, AFeatureCurveKeepsTheVertexWhereItTurnsSharply) {
     lost += nearest > 1e-9;
   }
   EXPECT_EQ(lost, 0u);
+  EXPECT_LT(front::two_sided_distance(s.mesh, block, 0.1), 0.05);
+}
+
+TEST(SurfacePreparation, AChamferNarrowerThanTheSizeIsCrossedByShortEdges) {
+  // A 50 × 30 × 12 block with 0.8 chamfers (strips 1.13 wide) at h 3.96: the remesher left
+  // diagonals running along the strips, in triangles with angles of 156° here and 170° on a CAD
+  // export of the block, whose 6° corners made hexes of scaled Jacobian 0.125. Crossed by short
+  // edges instead, a strip's triangles are the best its width and the curves' vertex spacing
+  // allow (5.4 apart, staggered: 134°).
+  const SurfaceMesh block = test::chamfered_box(50, 30, 12, 0.8);
+  front::SurfaceOptions o;
+  o.size = 3.96;
+  const front::PreparedSurface s = front::prepare_surface(block, o, "block");
+  double largest = 0;
+  for (auto f : s.mesh.faces()) {
+    std::vector<SurfaceMesh::Point> p;
+    for (auto v : s.mesh.fv_range(f)) p.push_back(s.mesh.point(v));
+    for (int k = 0; k < 3; ++k) {
+      const auto a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
+      largest = std::max(largest, std::atan2((a % b).norm(), a | b) * 180 / std::numbers::pi);
+    }
+  }
+  EXPECT_LT(largest, 140.0);
   EXPECT_LT(front::two_sided_distance(s.mesh, block, 0.1), 0.05);
 }
 
