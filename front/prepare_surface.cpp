@@ -337,13 +337,15 @@ std::vector<CEdge> strip_curve_edges(const CgalMesh& m, const CgalMesh::Property
   return edges;
 }
 
+// The angle at p between the directions to a and b, in radians.
+double angle_at(const Point& p, const Point& a, const Point& b) {
+  const Kernel::Vector_3 u = a - p, v = b - p;
+  return std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v);
+}
+
 // Smallest angle of the triangle (a, b, c), in radians.
 double smallest_angle(const Point& a, const Point& b, const Point& c) {
-  const auto angle = [](const Point& at, const Point& p, const Point& q) {
-    const Kernel::Vector_3 u = p - at, v = q - at;
-    return std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v);
-  };
-  return std::min({angle(a, b, c), angle(b, c, a), angle(c, a, b)});
+  return std::min({angle_at(a, b, c), angle_at(b, c, a), angle_at(c, a, b)});
 }
 
 // Triangulates face f, a triangle with points split onto its sides, by cutting off, one at a
@@ -414,12 +416,6 @@ void split_long_edges_evenly(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> fe
       if (m.degree(f) > 3) split_faces.push_back(f);
     for (CFace f : split_faces) triangulate_by_ears(m, f);
   }
-}
-
-// The angle at p between the directions to a and b, in radians.
-double angle_at(const Point& p, const Point& a, const Point& b) {
-  const Kernel::Vector_3 u = a - p, v = b - p;
-  return std::atan2(std::sqrt(CGAL::cross_product(u, v).squared_length()), u * v);
 }
 
 // Flips every edge that is not marked in `feature` and not locally Delaunay (the two angles

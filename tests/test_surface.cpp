@@ -42,16 +42,22 @@ double bbox_diagonal(const SurfaceMesh& m) {
   return (hi - lo).norm();
 }
 
-// The smallest angle of triangle f of m, in degrees.
-double smallest_angle(const SurfaceMesh& m, SurfaceMesh::FaceHandle f) {
+// The angles of triangle f of m, in degrees.
+std::array<double, 3> angles(const SurfaceMesh& m, SurfaceMesh::FaceHandle f) {
   std::vector<Vec3> p;
   for (auto v : m.fv_range(f)) p.push_back(point(m, v));
-  double least = 180;
+  std::array<double, 3> out{};
   for (int k = 0; k < 3; ++k) {
     const Vec3 a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
-    least = std::min(least, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi);
+    out[k] = std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi;
   }
-  return least;
+  return out;
+}
+
+// The smallest angle of triangle f of m, in degrees.
+double smallest_angle(const SurfaceMesh& m, SurfaceMesh::FaceHandle f) {
+  const std::array<double, 3> a = angles(m, f);
+  return *std::min_element(a.begin(), a.end());
 }
 
 // The smallest angle of any triangle of m, in degrees.
@@ -483,14 +489,8 @@ TEST(SurfacePreparation, AChamferNarrowerThanTheSizeIsCrossedByShortEdges) {
   o.size = 3.96;
   const front::PreparedSurface s = front::prepare_surface(block, o, "block");
   double largest = 0;
-  for (auto f : s.mesh.faces()) {
-    std::vector<SurfaceMesh::Point> p;
-    for (auto v : s.mesh.fv_range(f)) p.push_back(s.mesh.point(v));
-    for (int k = 0; k < 3; ++k) {
-      const auto a = p[(k + 1) % 3] - p[k], b = p[(k + 2) % 3] - p[k];
-      largest = std::max(largest, std::atan2((a % b).norm(), a | b) * 180 / std::numbers::pi);
-    }
-  }
+  for (auto f : s.mesh.faces())
+    for (double a : angles(s.mesh, f)) largest = std::max(largest, a);
   EXPECT_LT(largest, 140.0);
   EXPECT_LT(front::two_sided_distance(s.mesh, block, 0.1), 0.05);
 }
