@@ -9,7 +9,7 @@
 
 namespace plaster::test {
 
-SurfaceMesh extruded_polygon(const std::vector<Eigen::Vector2d>& section, double length, Caps caps) {
+SurfaceMesh extruded_polygon(const std::vector<Eigen::Vector2d>& section, double length) {
   SurfaceMesh m;
   std::vector<SurfaceMesh::VertexHandle> bottom, top;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
@@ -18,17 +18,14 @@ SurfaceMesh extruded_polygon(const std::vector<Eigen::Vector2d>& section, double
     top.push_back(m.add_vertex({p.x(), p.y(), length}));
     centre += p / static_cast<double>(section.size());
   }
-  const bool centre_fan = caps == Caps::centre_fan;
-  const auto bottom_centre = centre_fan ? m.add_vertex({centre.x(), centre.y(), 0}) : bottom[0];
-  const auto top_centre = centre_fan ? m.add_vertex({centre.x(), centre.y(), length}) : top[0];
+  const auto bottom_centre = m.add_vertex({centre.x(), centre.y(), 0});
+  const auto top_centre = m.add_vertex({centre.x(), centre.y(), length});
   for (std::size_t k = 0; k < section.size(); ++k) {
     const std::size_t j = (k + 1) % section.size();
     m.add_face(bottom[k], bottom[j], top[j]);
     m.add_face(bottom[k], top[j], top[k]);
-    if (centre_fan || (k > 0 && j > 0)) {  // a fan from vertex 0 has no triangle on its own edges
-      m.add_face(bottom_centre, bottom[j], bottom[k]);
-      m.add_face(top_centre, top[k], top[j]);
-    }
+    m.add_face(bottom_centre, bottom[j], bottom[k]);
+    m.add_face(top_centre, top[k], top[j]);
   }
   return m;
 }

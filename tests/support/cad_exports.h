@@ -9,15 +9,10 @@
 
 namespace plaster::test {
 
-/// How extruded_polygon triangulates its caps: as fans around the section's vertex mean (a
-/// vertex added on each cap), or, as CAD exporters do, from its first vertex (a convex section).
-enum class Caps { centre_fan, first_vertex_fan };
-
 /// A closed, outward-oriented prism from z = 0 to `length` over `section`, a polygon in the xy
 /// plane counter-clockwise and star-shaped around its vertices' mean: one facet of two triangles
-/// per polygon edge, spanning the whole length, and the caps triangulated as `caps` says.
-SurfaceMesh extruded_polygon(const std::vector<Eigen::Vector2d>& section, double length,
-                             Caps caps = Caps::centre_fan);
+/// per polygon edge, spanning the whole length, and the caps as fans around that mean.
+SurfaceMesh extruded_polygon(const std::vector<Eigen::Vector2d>& section, double length);
 
 /// A closed, outward-oriented cylinder on the z axis from 0 to `length`: `sides` side facets of
 /// two triangles each, spanning the whole length, and the caps as fans around their centres.
