@@ -269,16 +269,15 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
 
   Raised r = fill_and_raise(base, layers, on_input, curves, options, name, clock, progress, "");
   // Where the fronts came close, the core between them is a thin sheet or tube of tets whose
-  // split hexes the optimiser cannot raise to its target (a dumbbell's neck: min scaled Jacobian
+  // split hexes the optimiser cannot raise to 0.3 (a dumbbell's neck: min scaled Jacobian
   // 0.153 with 5 layers, 0.200 with 4, 0.300 with 3; CAD fillet parts 0.292 → 0.300 with one
-  // layer fewer). So with the layer count automatic and the minimum below the target, up to two
-  // fewer layers are tried (the layers are reused; only the core and the optimiser's first
-  // phases run again), each kept if its minimum is higher by 0.01 or reaches the target (a layer
-  // fewer lowers the mean: 0.012 on a CAD part whose minimum rose 0.003). The first layer always
-  // stays: it is what follows the surface, and dropping it traded mean 0.057 for 0.016 of
-  // minimum on that part. The optimiser lifts corners to its target, so a minimum that reached it
-  // ends within 1e-3 of it.
-  const double reached = options.optimise.worst_target - 1e-3;
+  // layer fewer). So with the layer count automatic and the minimum below
+  // options.fewer_layers_below, up to two fewer layers are tried (the layers are reused; only the
+  // core and the optimiser's first phases run again), each kept if its minimum is higher by 0.01
+  // or reaches that bound (a layer fewer lowers the mean: 0.012 on a CAD part whose minimum rose
+  // 0.003). The first layer always stays: it is what follows the surface, and dropping it traded
+  // mean 0.057 for 0.016 of minimum on that part.
+  const double reached = options.fewer_layers_below;
   std::optional<Raised> all_layers;  // when fewer are kept: the fallback if their mesh fails its check
   if (!options.shell_only && options.layers.max_layers < 0 && built > 1 &&
       r.mesh.optimisation.min_scaled_jacobian_after < reached) {

@@ -18,7 +18,10 @@ namespace plaster::mesher {
 struct MeshOptions {
   front::SurfaceOptions surface;
   front::LayerOptions layers;
-  OptimiseOptions optimise;
+  /// The optimiser lifts corners towards 0.35, a margin over issue 6's minimum scaled Jacobian
+  /// 0.3 that costs little: CAD parts whose minimum ended at the target 0.3 end at 0.35 with a
+  /// mean lower by about 0.002.
+  OptimiseOptions optimise{.worst_target = 0.35};
   /// Passes raising the corners still below the optimiser's worst_target once more, just before
   /// its descent (after what decides between layer counts, see mesh_surface): where the first
   /// passes stalled, more of them go on lifting the minimum (a propeller 0.198 → 0.224, a bent
@@ -29,6 +32,12 @@ struct MeshOptions {
   /// could not repair it (a CAD chair's mean κ 4.97 → 6.08; with 30, 5.25; with 10 the minimum
   /// gains were mostly lost).
   double last_worst_max_kappa = 30;
+  /// With the layer count automatic, one and two layers fewer are tried where the minimum scaled
+  /// Jacobian after the optimiser's first phases is below this (see mesh_surface): issue 6's
+  /// 0.3, not the optimiser's target: a layer fewer costs mean quality for the minimum, and tried
+  /// below 0.35 it cost models/cone.stl at h 0.4 0.020 of its mean and the dumbbell 0.018, for
+  /// at most 0.005 of minimum.
+  double fewer_layers_below = 0.3;
   bool shell_only = false;  ///< stop after the layers (no core, no optimisation)
   /// Refuse (InputError) when the mesh would exceed this many hexes: estimated right after the
   /// surface stage from the enclosed volume and h, and checked again after the core.
@@ -75,9 +84,9 @@ double volume_error(const MeshResult& r);
 /// size (options.surface.size = 0) a too coarse default (a failure above, a volume more than 1%
 /// off the input's, or a boundary more than 0.5% of the diagonal from it) is retried smaller up to
 /// three times, with a warning saying which size was used. With the layer count automatic and the
-/// mesh's minimum scaled Jacobian below the optimiser's target, the mesh is also made with one
-/// and two layers fewer, not fewer than one (thin cores between close fronts), keeping one whose
-/// minimum is 0.01 higher or reaches the target. A mesh whose minimum is under 0.25 on a surface
+/// mesh's minimum scaled Jacobian below options.fewer_layers_below, the mesh is also made with
+/// one and two layers fewer, not fewer than one (thin cores between close fronts), keeping one
+/// whose minimum is 0.01 higher or reaches that bound. A mesh whose minimum is under 0.25 on a surface
 /// with strips narrower than 0.3 h between feature curves (chamfers, edge breaks) is made again
 /// with those strips' curves treated as smooth, and that one kept if its minimum is 0.05 higher
 /// and it is no less accurate (with a warning).

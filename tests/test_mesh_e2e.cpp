@@ -168,6 +168,7 @@ MeshRun run_mesh(const std::string& input, const std::string& args, const std::s
 struct Model {
   std::string file;
   double size;
+  double min_sj = 0.3;  ///< floor of the minimum scaled Jacobian (the optimiser aims at 0.35)
 };
 class MeshModels : public ::testing::TestWithParam<Model> {};
 
@@ -193,8 +194,8 @@ TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   const SurfaceMesh input = io::read_surface(test::source(c.file));
   const double input_volume = std::abs(surface_volume(input));
   EXPECT_NEAR(ind.volume, input_volume, 0.01 * input_volume);
-  // Quality floor of this version (see README for the measured values).
-  EXPECT_GT(ind.min_sj, 0.12);
+  // Quality floor of this version (see README for the measured values; the wedge's is its 15° edge).
+  EXPECT_GT(ind.min_sj, c.min_sj);
   EXPECT_GT(ind.mean_sj, 0.5);
   EXPECT_NEAR(j["min_scaled_jacobian"].get<double>(), ind.min_sj, 1e-9);
   EXPECT_TRUE(j["check"]["ok"].get<bool>());
@@ -208,7 +209,7 @@ INSTANTIATE_TEST_SUITE_P(Models, MeshModels,
                                            Model{"models/plate.stl", 1.5}, Model{"models/cad_cylinder.stl", 1.5},
                                            Model{"models/bracket_cad.stl", 2.0}, Model{"models/cube.off", 1.5},
                                            Model{"models/cube_quads.off", 1.5}, Model{"models/torus.off", 1.0},
-                                           Model{"models/wedge.stl", 1.0}, Model{"models/cone.stl", 0.4}),
+                                           Model{"models/wedge.stl", 1.0, 0.12}, Model{"models/cone.stl", 0.4}),
                          [](const auto& info) {
                            std::string n = fs::path(info.param.file).filename().string();
                            for (char& ch : n)
