@@ -19,8 +19,8 @@ struct MeshOptions {
   front::SurfaceOptions surface;
   front::LayerOptions layers;
   /// The optimiser lifts corners towards 0.35, a margin over issue 6's minimum scaled Jacobian
-  /// 0.3 that costs little: CAD parts whose minimum ended at the target 0.3 end at 0.35 with a
-  /// mean lower by about 0.002.
+  /// 0.3 that costs little: unseen parts whose minimum ended at the target 0.3 end at 0.34–0.35
+  /// with a mean lower by 0.001 (median; at most 0.012).
   OptimiseOptions optimise{.worst_target = 0.35};
   /// Passes raising the corners still below the optimiser's worst_target once more, just before
   /// its descent (after what decides between layer counts, see mesh_surface): where the first
