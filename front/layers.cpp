@@ -322,13 +322,11 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
       OptimiseOptions smoothing;
       smoothing.descent_floor = 1;
       optimise(layer, mobility, smoothing, project);
-      // The void fill splits the front's triangles at their mids and centres, so those go back
-      // to the edge midpoints and centroids of the smoothed corners.
-      for (std::size_t t = 0; t < c.front.corners.size(); ++t) {
-        const auto& k = c.front.corners[t];
-        for (int e = 0; e < 3; ++e) points[c.front.mids[t][e]] = 0.5 * (points[k[e]] + points[k[(e + 1) % 3]]);
-        points[c.front.centres[t]] = (points[k[0]] + points[k[1]] + points[k[2]]) / 3.0;
-      }
+      // The new mids and centres stay where the smoothing put them, off the corners' edges and
+      // triangles: the void fill's split hexes only need them as nodes (the optimiser moves them
+      // on). Put back on the edge midpoints and centroids, they cost layers their quality: 51
+      // unseen parts gained 0.007 of mean scaled Jacobian on average (median 0.0015; up to 0.085
+      // where a first layer that the put-back inverted was kept), models 0.004.
     }
     const QualitySummary q = summarize_quality(layer);
     // Where the layer's worst hex is, for a user looking for the detail that stopped it, and how
