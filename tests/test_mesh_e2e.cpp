@@ -577,11 +577,11 @@ TEST(MeshCommand, ABracketPoorAtItsChamfersIsMeshedAgainWithTheirCurvesSmooth) {
   // tests/data/lbracket_chamfered.stl: an L-bracket 60 × 40 × 40, 6 thick, every edge chamfered
   // 0.5 (tests/bench/cad_parts/lbracket_chamfer_0.5.geo, tessellated by gmsh), at h 2.75. Where
   // three chamfer strips (0.71 wide, 0.26 h) meet at a corner, the triangles between their curves
-  // are slivers and the first mesh's minimum is 0.16, so the strips trial meshes it again with
-  // those curves smooth (0.26) and keeps that mesh with a warning. A first mesh that gets over
-  // 0.25 with the chamfers kept would not take the trial and fail here: then this part no longer
-  // tests it. (At h 3 the first mesh came out 0.20 or 0.14 with the layers' mids and centres
-  // left where their smoothing put them or not; at 2.75 it is 0.16 either way.)
+  // are slivers and the first mesh's minimum is 0.16 (0.18 without -march=native), so the strips
+  // trial meshes it again with those curves smooth (0.26) and keeps that mesh with a warning. A
+  // first mesh that gets over 0.25 with the chamfers kept would not take the trial and fail here:
+  // then this part no longer tests it. (At h 3 the first mesh came out 0.20 or 0.14 with the
+  // layers' mids and centres left where their smoothing put them or not; at 2.75, 0.16 either way.)
   const std::string input = test::source("tests/data/lbracket_chamfered.stl");
   const auto [r, out, j] = run_mesh(input, "--size 2.75 -q", "lbracket_chamfered");
   ASSERT_EQ(r.exit_code, 0) << r.err;
