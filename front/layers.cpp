@@ -326,7 +326,7 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
       // triangles: the void fill's split hexes only need them as nodes (the optimiser moves them
       // on). Put back on the edge midpoints and centroids, they cost layers their quality: 51
       // unseen parts gained 0.007 of mean scaled Jacobian on average (median 0.0015; up to 0.085
-      // where a first layer that the put-back inverted was kept), models 0.004.
+      // where a first layer that the put-back inverted was kept), models 0.005.
     }
     const QualitySummary q = summarize_quality(layer);
     // Where the layer's worst hex is, for a user looking for the detail that stopped it, and how

@@ -100,7 +100,9 @@ double sharpest_face_angle(const Front& front, const std::vector<Vec3>& points, 
 /// its front free of self-intersections and not touching the previous front. Each layer's new
 /// nodes are smoothed (older nodes fixed) before it is judged; for the first, with `input` and
 /// `curves` (the input's feature curves), the surface nodes slide too, as the final optimiser
-/// moves them (see slide_on_input). Starts from the surface's front `outer` over `points`, as
+/// moves them (see slide_on_input); the smoothed mid and centre nodes may lie off the edges and
+/// triangles of their corners (front_surface, what the void fill gives TetGen, is the corners'
+/// triangles). Starts from the surface's front `outer` over `points`, as
 /// make_front(surface, points, input) built them.
 Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<Vec3> points, const LayerOptions& options,
                       const SurfaceProjector* input = nullptr, const FeatureCurves* curves = nullptr);
