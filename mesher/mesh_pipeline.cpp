@@ -278,11 +278,12 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   // 0.003). The first layer always stays: it is what follows the surface, and dropping it traded
   // mean 0.057 for 0.016 of minimum on that part.
   std::optional<Raised> all_layers;  // when fewer are kept: the fallback if their mesh fails its check
-  if (!options.shell_only && options.layers.max_layers < 0 && built > 1 &&
-      r.mesh.optimisation.min_scaled_jacobian_after < options.fewer_layers_below) {
+  const auto reaches = [&](const Raised& m) {
+    return m.mesh.optimisation.min_scaled_jacobian_after >= options.fewer_layers_below;
+  };
+  if (!options.shell_only && options.layers.max_layers < 0 && built > 1 && !reaches(r)) {
     r.mesh.layer_trials.push_back({built, r.mesh.optimisation.min_scaled_jacobian_after});
-    for (std::size_t k = built - 1;
-         k >= 1 && built - k <= 2 && r.mesh.optimisation.min_scaled_jacobian_after < options.fewer_layers_below; --k) {
+    for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && !reaches(r); --k) {
       std::optional<Raised> fewer;
       try {
         fewer = fill_and_raise(base, front::first_layers(layers, k), on_input, curves, options, name, clock, progress,
@@ -294,8 +295,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
       }
       r.mesh.layer_trials.push_back({k, fewer->mesh.optimisation.min_scaled_jacobian_after});
       const double gain = fewer->mesh.optimisation.min_scaled_jacobian_after - r.mesh.optimisation.min_scaled_jacobian_after;
-      const bool reaches = fewer->mesh.optimisation.min_scaled_jacobian_after >= options.fewer_layers_below;
-      if (!(gain >= 0.01 || (gain > 0 && reaches))) break;
+      if (!(gain >= 0.01 || (gain > 0 && reaches(*fewer)))) break;
       fewer->mesh.layer_trials = r.mesh.layer_trials;
       if (!all_layers) all_layers = std::move(r);
       r = std::move(*fewer);
