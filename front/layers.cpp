@@ -355,8 +355,11 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     c.mesh.points = std::move(layer.points);
     c.mesh.hexes.insert(c.mesh.hexes.end(), layer.hexes.begin(), layer.hexes.end());
     const SurfaceMesh inner = front_surface(c.front, c.mesh.points), outer = front_surface(from, c.mesh.points);
-    if (c.problem.empty() && count_self_intersections(inner) > 0)
-      c.problem = "the fronts would collide (the new front self-intersects)";
+    const SelfIntersections crossing = c.problem.empty() ? self_intersections(inner) : SelfIntersections{};
+    if (crossing.pairs > 0)
+      c.problem = fmt::format("the fronts would collide (the new front self-intersects: {} pairs of faces, the "
+                              "first near ({:.4g}, {:.4g}, {:.4g}))", crossing.pairs, crossing.first_near.x(),
+                              crossing.first_near.y(), crossing.first_near.z());
     else if (c.problem.empty() && surfaces_intersect(inner, outer))
       c.problem = "the new front would cross the previous one";
     // Element level: new hexes overlapping hexes they share no node with (another part of the

@@ -100,16 +100,17 @@ SurfaceMesh to_openmesh(CgalMesh& m) {
 
 std::string at(const Point& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
 
+Point face_centroid(const CgalMesh& m, CFace f) {
+  const auto h = m.halfedge(f);
+  return CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))));
+}
+
 void refuse_self_intersections(const CgalMesh& m, const std::string& name) {
   if (!PMP::does_self_intersect(m)) return;
   std::vector<std::pair<CFace, CFace>> pairs;
   PMP::self_intersections(m, std::back_inserter(pairs));
-  const CFace f = pairs.front().first;
-  const Point p = CGAL::centroid(m.point(m.target(m.halfedge(f))),
-                                 m.point(m.target(m.next(m.halfedge(f)))),
-                                 m.point(m.source(m.halfedge(f))));
   throw InputError(fmt::format("{}: self-intersecting: {} pairs of faces intersect (first near {})",
-                               name, pairs.size(), at(p)));
+                               name, pairs.size(), at(face_centroid(m, pairs.front().first))));
 }
 
 // Per face, the smallest vertex id in its cyclic order and the one after it: enough to tell
@@ -663,11 +664,16 @@ double default_size(const SurfaceMesh& mesh) {
   return std::min(coarse, std::max(walls, budget));
 }
 
-std::size_t count_self_intersections(const SurfaceMesh& triangles) {
+SelfIntersections self_intersections(const SurfaceMesh& triangles) {
   const CgalMesh m = to_cgal(triangles);
   std::vector<std::pair<CFace, CFace>> pairs;
   PMP::self_intersections(m, std::back_inserter(pairs));
-  return pairs.size();
+  SelfIntersections s{pairs.size()};
+  if (!pairs.empty()) {
+    const Point p = face_centroid(m, pairs.front().first);
+    s.first_near = Vec3(p.x(), p.y(), p.z());
+  }
+  return s;
 }
 
 bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b) {

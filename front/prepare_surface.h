@@ -68,9 +68,13 @@ double default_size(const SurfaceMesh& mesh);
 PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& options,
                                 const std::string& name);
 
-/// Number of face pairs of a closed triangle surface that intersect (exact predicates), for tests
-/// and the mesher's checks on fronts.
-std::size_t count_self_intersections(const SurfaceMesh& triangles);
+/// The face pairs of a closed triangle surface that intersect (exact predicates): how many, and
+/// the centroid of the first pair's first face (for a message naming the place).
+struct SelfIntersections {
+  std::size_t pairs = 0;
+  Vec3 first_near = Vec3::Zero();
+};
+SelfIntersections self_intersections(const SurfaceMesh& triangles);
 
 /// True when a face of one triangle surface intersects a face of the other (exact predicates;
 /// whether one surface encloses the other is not considered).

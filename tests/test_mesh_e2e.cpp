@@ -327,7 +327,7 @@ TEST_P(ShellModels, ShellOnlyWritesTheLayers) {
       boundary.add_face(handle[q[0]], handle[q[2]], handle[q[3]]);
     }
   boundary.garbage_collection();
-  EXPECT_EQ(front::count_self_intersections(boundary), 0u);
+  EXPECT_EQ(front::self_intersections(boundary).pairs, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shells, ShellModels, ::testing::Values("models/sphere.stl", "models/cube.stl"),

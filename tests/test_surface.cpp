@@ -117,7 +117,7 @@ TEST_P(Remeshing, MeetsEdgeLengthAngleAndDistanceGoals) {
   EXPECT_GE(c.cad ? r.good_angles_25 : r.good_angles_30, 0.99);
   EXPECT_LE(r.distance, std::max(0.002 * r.diagonal, 0.25 * s.size));
   EXPECT_EQ(r.euler, euler(input)) << "genus changed";
-  EXPECT_EQ(front::count_self_intersections(s.mesh), 0u);
+  EXPECT_EQ(front::self_intersections(s.mesh).pairs, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -221,7 +221,7 @@ TEST(SurfacePreparation, LongThinInputTrianglesAreRemeshedToTheSize) {
   EXPECT_GE(r.good_angles_25, 0.99);
   EXPECT_LE(r.distance, 0.25 * s.size);
   EXPECT_EQ(r.euler, euler(rod));
-  EXPECT_EQ(front::count_self_intersections(s.mesh), 0u);
+  EXPECT_EQ(front::self_intersections(s.mesh).pairs, 0u);
   // The two rims stay feature curves: every feature vertex is on one, and both are covered.
   std::array<double, 2> rim_length{};
   for (auto e : s.mesh.edges()) {
@@ -330,7 +330,7 @@ TEST(SurfacePreparation, NestedCavityIsKeptPointingIntoTheCavity) {
   EXPECT_NEAR(s.volume, 0.875 * solid.volume, 1e-9 * solid.volume);
 }
 
-TEST(SurfacePreparation, SelfIntersectionIsRefusedWithCountAndLocation) {
+TEST(SurfacePreparation, SelfIntersectionIsFoundAndRefusedWithCountAndLocation) {
   // Two overlapping spheres as one surface.
   SurfaceMesh m = io::read_surface(test::source("models/sphere.stl"));
   const SurfaceMesh copy = m;
@@ -341,6 +341,15 @@ TEST(SurfacePreparation, SelfIntersectionIsRefusedWithCountAndLocation) {
     for (auto v : copy.fv_range(f)) face.push_back(shifted[v.idx()]);
     m.add_face(face);
   }
+  // The first intersecting pair is found where the spheres cross: the centroid given for it is
+  // within an edge length of both spheres.
+  const front::SelfIntersections crossing = front::self_intersections(m);
+  EXPECT_GT(crossing.pairs, 0u);
+  double radius = 0, longest_edge = 0;
+  for (auto v : copy.vertices()) radius += copy.point(v).norm() / static_cast<double>(copy.n_vertices());
+  for (auto e : copy.edges()) longest_edge = std::max(longest_edge, static_cast<double>(copy.calc_edge_length(e)));
+  EXPECT_LT(std::abs(crossing.first_near.norm() - radius), longest_edge) << crossing.first_near.transpose();
+  EXPECT_LT(std::abs((crossing.first_near - Vec3(3, 0, 0)).norm() - radius), longest_edge);
   try {
     front::prepare_surface(m, {}, "two_spheres");
     FAIL() << "accepted";
@@ -432,7 +441,7 @@ TEST(SurfacePreparation, AScansNoiseIsNotKeptAsSharpEdges) {
   const auto input_sharp = std::count(input_features.begin(), input_features.end(), 1);
   EXPECT_GT(input_sharp, 10000);
   const front::PreparedSurface s = front::prepare_surface(input, {}, "noisy_blob");
-  EXPECT_EQ(front::count_self_intersections(s.mesh), 0u);
+  EXPECT_EQ(front::self_intersections(s.mesh).pairs, 0u);
   EXPECT_LT(std::count(s.feature_edge.begin(), s.feature_edge.end(), 1), 100);
   EXPECT_EQ(std::count_if(s.warnings.begin(), s.warnings.end(),
                           [](const std::string& w) { return w.find("treated as smooth") != std::string::npos; }),
@@ -455,7 +464,7 @@ TEST(SurfacePreparation, AChamferNarrowerThanTheSizeIsSmoothedOverOnlyWhenAsked)
   EXPECT_EQ(smoothed.close_curve_edges, 1u);
   EXPECT_GT(smallest_angle(smoothed.mesh), 20.0);
   EXPECT_LT(front::two_sided_distance(smoothed.mesh, block, 0.1), 0.42);
-  EXPECT_EQ(front::count_self_intersections(smoothed.mesh), 0u);
+  EXPECT_EQ(front::self_intersections(smoothed.mesh).pairs, 0u);
 }
 
 TEST(SurfacePreparation, AFeatureCurveKeepsTheVertexWhereItTurnsSharply) {
