@@ -23,6 +23,10 @@ nlohmann::json quality_json(const QualitySummary& s) {
       {"inverted_corners", s.inverted_corners},
       {"min_scaled_jacobian", s.min_scaled_jacobian},
       {"mean_scaled_jacobian", s.mean_scaled_jacobian},
+      {"worst_hex", s.hexes == 0 ? nlohmann::json(nullptr)
+                                 : nlohmann::json{{"id", s.worst_hex},
+                                                  {"centre", {s.worst_hex_centre.x(), s.worst_hex_centre.y(),
+                                                              s.worst_hex_centre.z()}}}},
       {"p01_scaled_jacobian", s.p01_scaled_jacobian},
       {"p05_scaled_jacobian", s.p05_scaled_jacobian},
       {"p25_scaled_jacobian", s.p25_scaled_jacobian},
@@ -44,6 +48,9 @@ std::string quality_text(const QualitySummary& s) {
   t += fmt::format("scaled Jacobian          min {:.4f}  p1 {:.4f}  p5 {:.4f}  median {:.4f}  mean {:.4f}\n",
                    s.min_scaled_jacobian, s.p01_scaled_jacobian, s.p05_scaled_jacobian,
                    s.median_scaled_jacobian, s.mean_scaled_jacobian);
+  if (s.hexes > 0)
+    t += fmt::format("worst hex                {} at ({:.6g}, {:.6g}, {:.6g})\n", s.worst_hex, s.worst_hex_centre.x(),
+                     s.worst_hex_centre.y(), s.worst_hex_centre.z());
   t += fmt::format("corner condition (3=best) mean {:.4f}  max {:.4f}  (non-inverted corners)\n",
                    s.mean_corner_condition, s.max_corner_condition);
   t += fmt::format("volume                   {:.6g}\n", s.volume);

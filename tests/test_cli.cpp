@@ -23,6 +23,7 @@ namespace {
 struct Reference {
   std::size_t hexes = 0, inverted = 0;
   double min_sj = 1e300, mean_sj = 0, mean_kappa = 0, max_kappa = 0;
+  std::size_t worst_hex = 0;  // the first hex with min_sj
 };
 
 Reference reference_quality(const HexMesh& m) {
@@ -35,7 +36,7 @@ Reference reference_quality(const HexMesh& m) {
   for (std::size_t c = 0; c < m.hexes.size(); ++c) {
     const HexPoints x = hex_points(m, c);
     const double sj = test::vtk_hex_scaled_jacobian(x);
-    r.min_sj = std::min(r.min_sj, sj);
+    if (sj < r.min_sj) r.min_sj = sj, r.worst_hex = c;
     r.mean_sj += sj;
     bool inverted = false;
     for (int i = 0; i < 8; ++i) {
@@ -76,6 +77,7 @@ void expect_agreement(const nlohmann::json& j, const Reference& ref) {
   EXPECT_EQ(j["hexes"].get<std::size_t>(), ref.hexes);
   EXPECT_EQ(j["inverted"].get<std::size_t>(), ref.inverted);
   EXPECT_NEAR(j["min_scaled_jacobian"].get<double>(), ref.min_sj, 1e-9);
+  EXPECT_EQ(j["worst_hex"]["id"].get<std::size_t>(), ref.worst_hex);
   EXPECT_NEAR(j["mean_scaled_jacobian"].get<double>(), ref.mean_sj, 1e-9);
   EXPECT_NEAR(j["mean_corner_condition"].get<double>(), ref.mean_kappa, 1e-9);
   EXPECT_NEAR(j["max_corner_condition"].get<double>(), ref.max_kappa, 1e-9 * ref.max_kappa);

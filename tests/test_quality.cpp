@@ -121,6 +121,10 @@ TEST(Quality, SummaryOfGridCountsAndHistograms) {
   EXPECT_DOUBLE_EQ(s.min_scaled_jacobian, -1.0);
   EXPECT_DOUBLE_EQ(s.mean_corner_condition, 3.0);  // over the 88 valid corners
   EXPECT_NEAR(s.mean_scaled_jacobian, 10.0 / 12.0, 1e-15);
+  EXPECT_EQ(s.worst_hex, 5u);  // and where it is: the mean of its 8 nodes
+  Vec3 centre = Vec3::Zero();
+  for (int v : m.hexes[5]) centre += m.points[v] / 8.0;
+  EXPECT_LT((s.worst_hex_centre - centre).norm(), 1e-12);
 }
 
 TEST(Quality, EmptyMeshGivesZeros) {

@@ -50,6 +50,8 @@ struct QualitySummary {
   std::size_t inverted = 0;          ///< hexes with at least one corner det ≤ 0
   std::size_t inverted_corners = 0;  ///< corners with det ≤ 0, over all hexes
   double min_scaled_jacobian = 0, mean_scaled_jacobian = 0;  ///< of the per-hex minimum
+  std::size_t worst_hex = 0;                ///< the hex with min_scaled_jacobian (the first such)
+  Vec3 worst_hex_centre = Vec3::Zero();     ///< its centroid, where to look for it
   /// Percentiles 1, 5, 25, 50 of the per-hex minimum scaled Jacobian.
   double p01_scaled_jacobian = 0, p05_scaled_jacobian = 0, p25_scaled_jacobian = 0,
          median_scaled_jacobian = 0;
