@@ -397,8 +397,10 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     return mesh_at_size_smoothing_strips(input, on_input, curves, options, first, name, progress);
   // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
   // fails its check, which in practice happens where h is coarse for a detail), or the mesh is
-  // less accurate than kAccuracyLimit, a smaller one, up to three times within --max-hexes — a
-  // user who did not choose h expects a mesh that follows the part, not advice. After a failure
+  // less accurate than kAccuracyLimit, a smaller one, up to kRetries times within --max-hexes — a
+  // user who did not choose h expects a mesh that follows the part, not advice. Four, not three:
+  // near a detail the error is not monotonic in h (an OpenCASCADE microwave: 0.65% of the diagonal
+  // at h 1.75, the last of three retries, 0.17% at 1.5), and the fourth, at 1.08, gave 0.15%. After a failure
   // the next size is 0.7 of the last; after an inaccurate mesh it is the size where each error
   // over its limit, modelled as c·h^p, would be at its aim (the smaller of the two; within 0.3–0.7
   // of the last): p from the last two errors when there are two, else 2.5 for the volume (chords
@@ -413,7 +415,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // Seconds of every size tried and of the one `valid` is from: the others go into the report as
   // "retries" (the stages' seconds are those of the size kept).
   double tried_seconds = 0, valid_seconds = 0;
-  for (int attempt = 0; attempt <= 3; ++attempt) {
+  constexpr int kRetries = 4;
+  for (int attempt = 0; attempt <= kRetries; ++attempt) {
     if (attempt > 0 && front::estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
     std::string reason;
     double next = 0.7 * size;
@@ -446,7 +449,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       last_distance = {size, a.distance};
     } catch (const MeshingFailure& e) {
       tried_seconds += elapsed();
-      if (!valid && attempt == 3)
+      if (!valid && attempt == kRetries)
         throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
                                          first, size));
       reason = e.what();

@@ -83,7 +83,7 @@ double volume_error(const MeshResult& r);
 /// std::runtime_error for internal errors; a mesh that fails the self-check is never returned. Without a
 /// size (options.surface.size = 0) a too coarse default (a failure above, a volume more than 1%
 /// off the input's, or a boundary more than 0.5% of the diagonal from it) is retried smaller up to
-/// three times, with a warning saying which size was used. With the layer count automatic and the
+/// four times, with a warning saying which size was used. With the layer count automatic and the
 /// mesh's minimum scaled Jacobian below options.fewer_layers_below, the mesh is also made with
 /// one and two layers fewer, not fewer than one (thin cores between close fronts), keeping one
 /// whose minimum is 0.01 higher or reaches that bound. A mesh whose minimum is under 0.25 on a surface
