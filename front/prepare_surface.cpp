@@ -98,19 +98,29 @@ SurfaceMesh to_openmesh(CgalMesh& m) {
   return out;
 }
 
-std::string at(const Point& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
+std::string at(const Vec3& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
 
 Point face_centroid(const CgalMesh& m, CFace f) {
   const auto h = m.halfedge(f);
   return CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))));
 }
 
-void refuse_self_intersections(const CgalMesh& m, const std::string& name) {
-  if (!PMP::does_self_intersect(m)) return;
+SelfIntersections crossing_faces(const CgalMesh& m) {
   std::vector<std::pair<CFace, CFace>> pairs;
   PMP::self_intersections(m, std::back_inserter(pairs));
-  throw InputError(fmt::format("{}: self-intersecting: {} pairs of faces intersect (first near {})",
-                               name, pairs.size(), at(face_centroid(m, pairs.front().first))));
+  SelfIntersections s{pairs.size()};
+  if (!pairs.empty()) {
+    const Point p = face_centroid(m, pairs.front().first);
+    s.first_near = Vec3(p.x(), p.y(), p.z());
+  }
+  return s;
+}
+
+void refuse_self_intersections(const CgalMesh& m, const std::string& name) {
+  if (!PMP::does_self_intersect(m)) return;
+  const SelfIntersections s = crossing_faces(m);
+  throw InputError(fmt::format("{}: self-intersecting: {} pairs of faces intersect (first near {})", name, s.pairs,
+                               at(s.first_near)));
 }
 
 // Per face, the smallest vertex id in its cyclic order and the one after it: enough to tell
@@ -664,17 +674,7 @@ double default_size(const SurfaceMesh& mesh) {
   return std::min(coarse, std::max(walls, budget));
 }
 
-SelfIntersections self_intersections(const SurfaceMesh& triangles) {
-  const CgalMesh m = to_cgal(triangles);
-  std::vector<std::pair<CFace, CFace>> pairs;
-  PMP::self_intersections(m, std::back_inserter(pairs));
-  SelfIntersections s{pairs.size()};
-  if (!pairs.empty()) {
-    const Point p = face_centroid(m, pairs.front().first);
-    s.first_near = Vec3(p.x(), p.y(), p.z());
-  }
-  return s;
-}
+SelfIntersections self_intersections(const SurfaceMesh& triangles) { return crossing_faces(to_cgal(triangles)); }
 
 bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b) {
   const CgalMesh ma = to_cgal(a), mb = to_cgal(b);

@@ -400,8 +400,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // less accurate than kAccuracyLimit, a smaller one, up to kRetries times within --max-hexes — a
   // user who did not choose h expects a mesh that follows the part, not advice. Four, not three:
   // near a detail the error is not monotonic in h (an OpenCASCADE microwave: 0.65% of the diagonal
-  // at h 1.75, the last of three retries, 0.17% at 1.5), and the fourth, at 1.08, gave 0.15%. After a failure
-  // the next size is 0.7 of the last; after an inaccurate mesh it is the size where each error
+  // at h 1.75, the last of three retries, 0.17% at 1.5), and the fourth, at 1.08, gave 0.15%.
+  // After a failure the next size is 0.7 of the last; after an inaccurate mesh it is the size where each error
   // over its limit, modelled as c·h^p, would be at its aim (the smaller of the two; within 0.3–0.7
   // of the last): p from the last two errors when there are two, else 2.5 for the volume (chords
   // across curves lose volume as h² and more while h is near the part's thickness: a CAD-style
