@@ -6,6 +6,7 @@
 #include "front/quad_front.h"
 #include "mesher/core/hex_element.h"
 #include "mesher/core/optimise.h"
+#include "mesher/core/point_text.h"
 #include "mesher/core/quality.h"
 
 #include <fmt/format.h>
@@ -16,7 +17,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <map>
 #include <numeric>
 
@@ -332,14 +332,9 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     // Where the layer's worst hex is, for a user looking for the detail that stopped it, and how
     // sharply the front's faces meet at its front corner (node 0): faces nearly back to back, at a
     // sharp edge or looking to both sides of a plane, leave no offset that keeps them all positive.
-    const auto worst_at = [&layer, &from] {
-      std::size_t worst = 0;
-      double lowest = std::numeric_limits<double>::infinity();
-      for (std::size_t h = 0; h < layer.hexes.size(); ++h)
-        if (const double sj = hex_scaled_jacobian(hex_points(layer, h)); sj < lowest) lowest = sj, worst = h;
-      const Vec3 at = hex_centre(hex_points(layer, worst));
-      std::string where = fmt::format("near ({:.4g}, {:.4g}, {:.4g})", at.x(), at.y(), at.z());
-      if (const double angle = sharpest_face_angle(from, layer.points, layer.hexes[worst][0]); angle < 30)
+    const auto worst_at = [&layer, &from, &q] {
+      std::string where = "near " + point_text(q.worst_hex_centre, 4);
+      if (const double angle = sharpest_face_angle(from, layer.points, layer.hexes[q.worst_hex][0]); angle < 30)
         where += fmt::format(", where two of the front's faces meet at {:.0f}° (nearly back to back: no inward "
                              "offset keeps both)", angle);
       return where;
@@ -358,8 +353,7 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     const SelfIntersections crossing = c.problem.empty() ? self_intersections(inner) : SelfIntersections{};
     if (crossing.pairs > 0)
       c.problem = fmt::format("the fronts would collide (the new front self-intersects: {} pairs of faces, the "
-                              "first near ({:.4g}, {:.4g}, {:.4g}))", crossing.pairs, crossing.first_near.x(),
-                              crossing.first_near.y(), crossing.first_near.z());
+                              "first near {})", crossing.pairs, point_text(crossing.first_near, 4));
     else if (c.problem.empty() && surfaces_intersect(inner, outer))
       c.problem = "the new front would cross the previous one";
     // Element level: new hexes overlapping hexes they share no node with (another part of the
@@ -369,8 +363,7 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     c.collisions = overlaps.size();
     if (c.problem.empty() && !overlaps.empty()) {
       const Vec3 at = hex_centre(hex_points(c.mesh, overlaps[0].a));
-      c.problem = fmt::format("{} pairs of hexes would overlap (first near ({:.4g}, {:.4g}, {:.4g}))",
-                              overlaps.size(), at.x(), at.y(), at.z());
+      c.problem = fmt::format("{} pairs of hexes would overlap (first near {})", overlaps.size(), point_text(at, 4));
     }
     return c;
   };

@@ -3,6 +3,7 @@
 #include "front/prepare_surface.h"
 
 #include "mesher/core/error.h"
+#include "mesher/core/point_text.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
@@ -98,8 +99,6 @@ SurfaceMesh to_openmesh(CgalMesh& m) {
   return out;
 }
 
-std::string at(const Vec3& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
-
 Point face_centroid(const CgalMesh& m, CFace f) {
   const auto h = m.halfedge(f);
   return CGAL::centroid(m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h))));
@@ -120,7 +119,7 @@ void refuse_self_intersections(const CgalMesh& m, const std::string& name) {
   if (!PMP::does_self_intersect(m)) return;
   const SelfIntersections s = crossing_faces(m);
   throw InputError(fmt::format("{}: self-intersecting: {} pairs of faces intersect (first near {})", name, s.pairs,
-                               at(s.first_near)));
+                               point_text(s.first_near)));
 }
 
 // Per face, the smallest vertex id in its cyclic order and the one after it: enough to tell

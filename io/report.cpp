@@ -1,6 +1,8 @@
 // Quality summaries as JSON and text (see report.h).
 #include "io/report.h"
 
+#include "mesher/core/point_text.h"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -49,8 +51,7 @@ std::string quality_text(const QualitySummary& s) {
                    s.min_scaled_jacobian, s.p01_scaled_jacobian, s.p05_scaled_jacobian,
                    s.median_scaled_jacobian, s.mean_scaled_jacobian);
   if (s.hexes > 0)
-    t += fmt::format("worst hex                {} at ({:.6g}, {:.6g}, {:.6g})\n", s.worst_hex, s.worst_hex_centre.x(),
-                     s.worst_hex_centre.y(), s.worst_hex_centre.z());
+    t += fmt::format("worst hex                {} at {}\n", s.worst_hex, point_text(s.worst_hex_centre));
   t += fmt::format("corner condition (3=best) mean {:.4f}  max {:.4f}  (non-inverted corners)\n",
                    s.mean_corner_condition, s.max_corner_condition);
   t += fmt::format("volume                   {:.6g}\n", s.volume);

@@ -4,6 +4,7 @@
 #include "io/atomic_file.h"
 #include "io/file_names.h"
 #include "mesher/core/error.h"
+#include "mesher/core/point_text.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OBJ.h>
@@ -136,7 +137,7 @@ bool has_non_finite_token(const std::filesystem::path& path) {
   return false;
 }
 
-std::string at(const Point& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
+std::string at(const Point& p) { return point_text(Vec3(p.x(), p.y(), p.z())); }
 
 // Union–find root with path halving.
 std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {

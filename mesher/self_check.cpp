@@ -3,6 +3,7 @@
 
 #include "mesher/core/hex_element.h"
 #include "mesher/core/hex_faces.h"
+#include "mesher/core/point_text.h"
 #include "mesher/core/quality.h"
 
 #include <fmt/format.h>
@@ -32,12 +33,12 @@ SelfCheck check_mesh(const HexMesh& mesh) {
     for (int k = 0; k < 8; ++k) {
       const Mat3 a = corner_jacobian(x, k);
       if (!(a.determinant() > 0))
-        return fail(fmt::format("hex {} has a non-positive corner Jacobian at node {} ({:.6g}, {:.6g}, {:.6g})",
-                                c, h[k], x(0, k), x(1, k), x(2, k)));
+        return fail(fmt::format("hex {} has a non-positive corner Jacobian at node {} {}", c, h[k],
+                                point_text(x.col(k))));
       if (const double sj = corner_scaled_jacobian(a); !(sj >= kMinCornerScaledJacobian))
         return fail(fmt::format("hex {} has a flat corner (scaled Jacobian {:.3g}, below {}) at node {} "
-                                "({:.6g}, {:.6g}, {:.6g})",
-                                c, sj, kMinCornerScaledJacobian, h[k], x(0, k), x(1, k), x(2, k)));
+                                "{}",
+                                c, sj, kMinCornerScaledJacobian, h[k], point_text(x.col(k))));
     }
     r.volume += hex_volume(x);
   }
@@ -82,8 +83,7 @@ SelfCheck check_mesh(const HexMesh& mesh) {
   const std::vector<char> used = points_in_hexes(mesh);
   if (const auto it = std::find(used.begin(), used.end(), 0); it != used.end()) {
     const std::size_t v = it - used.begin();
-    return fail(fmt::format("node {} ({:.6g}, {:.6g}, {:.6g}) belongs to no hex", v, mesh.points[v].x(),
-                            mesh.points[v].y(), mesh.points[v].z()));
+    return fail(fmt::format("node {} {} belongs to no hex", v, point_text(mesh.points[v])));
   }
   return r;
 }

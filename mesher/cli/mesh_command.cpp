@@ -8,6 +8,7 @@
 #include "mesher/cli/commands.h"
 #include "mesher/core/error.h"
 #include "mesher/core/hex_element.h"
+#include "mesher/core/point_text.h"
 #include "mesher/core/quality.h"
 #include "mesher/mesh_pipeline.h"
 
@@ -144,11 +145,10 @@ Action add_mesh_command(CLI::App& app) {
       for (const auto& w : read.warnings) fmt::print(stderr, "plaster: warning: {}\n", w);
       for (const auto& w : r.warnings) fmt::print(stderr, "plaster: warning: {}\n", w);
       fmt::print(stderr,
-                 "{}: {} hexes ({} layers, {} core), min SJ {:.3f} (hex {} near ({:.4g}, {:.4g}, {:.4g})), mean SJ "
-                 "{:.3f}, mean corner κ {:.3f}, {:.2f} s\n",
+                 "{}: {} hexes ({} layers, {} core), min SJ {:.3f} (hex {} near {}), mean SJ {:.3f}, mean corner κ "
+                 "{:.3f}, {:.2f} s\n",
                  o->output, q.hexes, r.hexes_per_layer.size(), r.core.hexes, q.min_scaled_jacobian, q.worst_hex,
-                 q.worst_hex_centre.x(), q.worst_hex_centre.y(), q.worst_hex_centre.z(), q.mean_scaled_jacobian,
-                 q.mean_corner_condition, total);
+                 point_text(q.worst_hex_centre, 4), q.mean_scaled_jacobian, q.mean_corner_condition, total);
     }
     return 0;
   };

@@ -92,7 +92,7 @@ QualitySummary summarize_quality(const HexMesh& mesh) {
       make_histogram({3.0, 3.1, 3.2, 3.3, 3.5, 3.75, 4.0, 4.5, 5.0, 6.0, 8.0, 10.0, 20.0, kInf});
   if (mesh.hexes.empty()) return s;
 
-  std::vector<double> sj(mesh.hexes.size(), kInf);
+  std::vector<double> sj(mesh.hexes.size());
   double kappa_sum = 0;
   std::size_t kappa_count = 0;
   for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
@@ -114,7 +114,6 @@ QualitySummary summarize_quality(const HexMesh& mesh) {
       add_to_histogram(s.corner_condition_histogram, kappa);
     }
     s.inverted += inverted;
-    if (min_sj < sj[s.worst_hex]) s.worst_hex = c;
     sj[c] = min_sj;
     add_to_histogram(s.scaled_jacobian_histogram, min_sj);
     s.volume += hex_volume(x);
@@ -123,6 +122,7 @@ QualitySummary summarize_quality(const HexMesh& mesh) {
   double sj_sum = 0;
   for (double v : sj) sj_sum += v;
   s.mean_scaled_jacobian = sj_sum / sj.size();
+  s.worst_hex = static_cast<std::size_t>(std::min_element(sj.begin(), sj.end()) - sj.begin());
   s.worst_hex_centre = hex_centre(hex_points(mesh, s.worst_hex));
   std::sort(sj.begin(), sj.end());
   s.min_scaled_jacobian = sj.front();
