@@ -469,13 +469,104 @@ void flip_to_delaunay(CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& fe
   }
 }
 
+constexpr double kSliverAngle = 30 * CGAL_PI / 180;  ///< a corner this sharp caps its hexes' scaled Jacobian at 0.5
+
+// The triangles with a corner under kSliverAngle that is not between two feature edges (that
+// one is the part's own angle, which no remeshing changes), each with the edge length that
+// would let the detail it spans have triangles without one: twice its height, within
+// [h/4, h/2] — a strip narrower than h between two feature curves (a chamfer, a thin wall's end,
+// a pipe's rim) cannot hold triangles of edge h whose corners are not that sharp, and each such
+// corner becomes a hex corner of scaled Jacobian at most its sine.
+std::vector<std::pair<CFace, double>> find_slivers(const CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature,
+                                                   double size) {
+  std::vector<std::pair<CFace, double>> slivers;
+  for (CFace f : m.faces()) {
+    const auto h = m.halfedge(f);
+    const std::array<CgalMesh::Halfedge_index, 3> side{h, m.next(h), m.prev(h)};  // side[k] leaves corner k
+    std::array<Point, 3> p;
+    for (int k = 0; k < 3; ++k) p[k] = m.point(m.source(side[k]));
+    int sharpest = 0;
+    double angle = CGAL_PI;
+    for (int k = 0; k < 3; ++k)
+      if (const double a = angle_at(p[k], p[(k + 1) % 3], p[(k + 2) % 3]); a < angle) angle = a, sharpest = k;
+    if (!(angle < kSliverAngle) || (feature[m.edge(side[sharpest])] && feature[m.edge(side[(sharpest + 2) % 3])]))
+      continue;
+    double longest = 0;
+    for (int k = 0; k < 3; ++k) longest = std::max(longest, std::sqrt(CGAL::squared_distance(p[k], p[(k + 1) % 3])));
+    const double height = 2 * std::sqrt(CGAL::squared_area(p[0], p[1], p[2])) / longest;
+    slivers.emplace_back(f, std::clamp(2 * height, 0.25 * size, 0.5 * size));
+  }
+  return slivers;
+}
+
+// Remeshes the faces within h/2 of each of `slivers` (find_slivers) again, each connected patch
+// at the finest edge length its slivers want. CGAL 5.5's remesher has no sizing field, so this
+// is a second pass over the patches only; it splits their border edges, and the Delaunay flips
+// after it spread that into the triangles outside.
+void refine_around_slivers(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature,
+                           CgalMesh::Property_map<CVertex, bool> corner,
+                           const std::vector<std::pair<CFace, double>>& slivers, double size,
+                           const SurfaceOptions& options) {
+  // The faces reached across edges from a sliver with their centroid within h/2 of its own; the
+  // finest length wanted wins where two overlap.
+  auto wanted = m.add_property_map<CFace, double>("f:refine", 0.0).first;
+  const double radius = 0.5 * size;
+  std::vector<CFace> reached, seen_faces;
+  std::vector<char> seen(m.num_faces(), 0);
+  for (const auto& [seed, length] : slivers) {
+    const Point centre = face_centroid(m, seed);
+    reached.assign(1, seed);
+    seen_faces.assign(1, seed);
+    seen[seed.idx()] = 1;
+    for (std::size_t i = 0; i < reached.size(); ++i) {
+      if (wanted[reached[i]] == 0 || length < wanted[reached[i]]) wanted[reached[i]] = length;
+      for (auto g : CGAL::halfedges_around_face(m.halfedge(reached[i]), m))
+        if (const CFace n = m.face(m.opposite(g)); n != CgalMesh::null_face() && !seen[n.idx()]) {
+          seen[n.idx()] = 1;
+          seen_faces.push_back(n);
+          if (CGAL::squared_distance(face_centroid(m, n), centre) < radius * radius) reached.push_back(n);
+        }
+    }
+    for (CFace f : seen_faces) seen[f.idx()] = 0;
+  }
+  // The connected patches, each with the finest length wanted in it.
+  std::vector<std::pair<std::vector<CFace>, double>> patches;
+  std::vector<char> taken(m.num_faces(), 0);
+  for (CFace start : m.faces()) {
+    if (wanted[start] == 0 || taken[start.idx()]) continue;
+    std::vector<CFace> patch{start};
+    taken[start.idx()] = 1;
+    double length = wanted[start];
+    for (std::size_t i = 0; i < patch.size(); ++i)
+      for (auto g : CGAL::halfedges_around_face(m.halfedge(patch[i]), m))
+        if (const CFace n = m.face(m.opposite(g)); n != CgalMesh::null_face() && !taken[n.idx()] && wanted[n] > 0) {
+          taken[n.idx()] = 1;
+          length = std::min(length, wanted[n]);
+          patch.push_back(n);
+        }
+    patches.emplace_back(std::move(patch), length);
+  }
+  m.remove_property_map(wanted);
+  // The same settings as the pass at h; a patch's remeshing leaves the faces of the others be.
+  for (const auto& [patch, length] : patches)
+    PMP::isotropic_remeshing(patch, 1.05 * length, m,
+                             CGAL::parameters::number_of_iterations(options.iterations)
+                                 .edge_is_constrained_map(feature)
+                                 .vertex_is_constrained_map(corner)
+                                 .number_of_relaxation_steps(3));
+  flip_to_delaunay(m, feature, options.feature_angle);
+}
+
 // Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
 // (marked again on the result). With `drop_short_curves`, feature curves shorter than `size`
 // are treated as smooth first, and with options.drop_close_curves those on strips narrower than
-// kCloseCurveGap·size (strip_curve_edges); returns how many edges each concerns.
+// kCloseCurveGap·size (strip_curve_edges); with options.refine_slivers it is remeshed finer
+// around the slivers left (refine_around_slivers). Returns how many edges and triangles each
+// concerns.
 struct Remeshed {
   std::size_t short_curve_edges = 0;  ///< unmarked by drop_short_curves
   std::size_t close_curve_edges = 0;  ///< on strips narrower than kCloseCurveGap h (unmarked if asked)
+  std::size_t sliver_triangles = 0;   ///< found by find_slivers at h (refined around if asked)
 };
 Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double size,
                         const SurfaceOptions& options, bool drop_short_curves) {
@@ -522,6 +613,9 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
   // leave slivers along it (a cube at h = 1: 1.5% of triangles under 30°, the worst 11°).
   // Delaunay flips, then angle smoothing (projected back onto the input) remove them.
   flip_to_delaunay(m, feature, options.feature_angle);
+  const auto slivers = find_slivers(m, feature, size);
+  r.sliver_triangles = slivers.size();
+  if (options.refine_slivers && !slivers.empty()) refine_around_slivers(m, feature, corner, slivers, size, options);
   auto on_feature = m.add_property_map<CVertex, bool>("v:on_feature", false).first;
   for (CEdge e : m.edges())
     if (feature[e]) on_feature[m.vertex(e, 0)] = on_feature[m.vertex(e, 1)] = true;
@@ -588,7 +682,9 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
     // those are real short edges between corners, and smoothing them let the remesher cut a
     // corner of OpenCASCADE's `shape` by 1.6× the boundary tolerance.
     const CgalMesh unremeshed = m;
-    out.close_curve_edges = remesh_to_size(m, feature, out.size, options, false).close_curve_edges;
+    const Remeshed first = remesh_to_size(m, feature, out.size, options, false);
+    out.close_curve_edges = first.close_curve_edges;
+    out.sliver_triangles = first.sliver_triangles;
     bool folded = PMP::does_self_intersect(m);
     if (folded) {
       CgalMesh retry = unremeshed;
@@ -597,6 +693,7 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
           remeshed.short_curve_edges > 0 && !PMP::does_self_intersect(retry)) {
         const std::size_t smoothed = remeshed.short_curve_edges;
         out.close_curve_edges = remeshed.close_curve_edges;
+        out.sliver_triangles = remeshed.sliver_triangles;
         m = std::move(retry);
         feature = m.property_map<CEdge, bool>("e:feature").first;
         folded = false;

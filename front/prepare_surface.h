@@ -19,6 +19,10 @@ struct SurfaceOptions {
   /// Treat as smooth the feature curves that bound strips narrower than 0.3 h (chamfers, edge
   /// breaks; see PreparedSurface::close_curve_edges), which the remesher fills with slivers.
   bool drop_close_curves = false;
+  /// Remesh finer, at twice their height within [h/4, h/2], the patches within h/2 of the
+  /// triangles left with a corner under 30° not between two feature edges (PreparedSurface::
+  /// sliver_triangles): narrow strips and thin walls, whose triangles at h are slivers.
+  bool refine_slivers = false;
 };
 
 /// A closed, outward-oriented, non-self-intersecting triangle surface and its sharp features.
@@ -33,6 +37,9 @@ struct PreparedSurface {
   /// the surface the same way, together by at most 100° (chamfers, edge breaks): those
   /// SurfaceOptions::drop_close_curves treats as smooth (or would, when it is off).
   std::size_t close_curve_edges = 0;
+  /// Triangles of the surface remeshed at h with a corner under 30° not between two feature
+  /// edges: those SurfaceOptions::refine_slivers remeshes finer around (counted before it does).
+  std::size_t sliver_triangles = 0;
   std::vector<std::string> warnings;
 };
 

@@ -504,6 +504,26 @@ TEST(SurfacePreparation, AChamferNarrowerThanTheSizeIsCrossedByShortEdges) {
   EXPECT_LT(front::two_sided_distance(s.mesh, block, 0.1), 0.05);
 }
 
+TEST(SurfacePreparation, AskedToTheSurfaceIsRemeshedFinerAroundItsSlivers) {
+  // The 50 × 30 × 12 block with 0.8 chamfers (strips 1.13 wide) at h 3.96: crossed by short
+  // edges, the strips' triangles still have corners of 12° (the 0.212 hexes of
+  // cad_block_chamfer_0.8). Remeshed finer around them (at twice their height), none is under
+  // 20°, there are half as many triangles more or over, and the surface is where it was.
+  const SurfaceMesh block = test::chamfered_box(50, 30, 12, 0.8);
+  front::SurfaceOptions o;
+  o.size = 3.96;
+  const front::PreparedSurface at_h = front::prepare_surface(block, o, "block");
+  EXPECT_GT(at_h.sliver_triangles, 20u);
+  EXPECT_LT(smallest_angle(at_h.mesh), 15.0);
+  o.refine_slivers = true;
+  const front::PreparedSurface refined = front::prepare_surface(block, o, "block");
+  EXPECT_EQ(refined.sliver_triangles, at_h.sliver_triangles);  // counted before refining
+  EXPECT_GT(smallest_angle(refined.mesh), 20.0);
+  EXPECT_GT(refined.mesh.n_faces(), at_h.mesh.n_faces() + at_h.mesh.n_faces() / 2);
+  EXPECT_LT(front::two_sided_distance(refined.mesh, block, 0.1), 0.05);
+  EXPECT_EQ(front::self_intersections(refined.mesh).pairs, 0u);
+}
+
 TEST(SurfacePreparation, AStepOrABandOfNarrowFacetsIsNotAStripToSmoothOver) {
   // A 0.3 step's two curves bend the surface opposite ways: smoothing one would turn the step
   // into a slope. An octagonal bar at h 8: every facet (2.3) is narrower than 0.3 h, but each
