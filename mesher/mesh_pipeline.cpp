@@ -221,6 +221,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   base.surface_triangles = surface.mesh.n_faces();
   for (char f : surface.feature_edge) base.surface_features += f;
   base.close_curve_edges = surface.close_curve_edges;
+  base.sliver_triangles = surface.sliver_triangles;
   base.input_volume = surface.volume;
   base.bounding_diagonal = front::bounding_diagonal(input);
   std::vector<Vec3> points;
@@ -325,55 +326,91 @@ Accuracy accuracy(const MeshResult& r) {
 }
 constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside the limits
 
-// mesh_at_size, and where its minimum scaled Jacobian is poor (below kPoorMinimum) on a surface
-// with strips narrower than 0.3 h between feature curves (front::PreparedSurface::
-// close_curve_edges: chamfers, edge breaks), again with those strips' curves treated as smooth;
-// that mesh is kept if its minimum is kStripGain higher and it is no less accurate (each error
-// within its limit or the first mesh's). A 40 × 30 × 10 block with a hole, its edges chamfered
-// 0.3, at h 2.27: minimum 0.013 → 0.303. Only after a poor mesh: a smoothed curve lets the
-// boundary cut across its strip (by about half its width), and where strips are not the worst
-// detail the minimum moved either way when they were always smoothed (a chamfered L-bracket
-// 0.299 → 0.245, a propeller 0.224 → 0.052). It costs one more meshing where it runs.
-constexpr double kPoorMinimum = 0.25, kStripGain = 0.05;
-MeshResult mesh_at_size_smoothing_strips(const SurfaceMesh& input, const front::SurfaceProjector& on_input,
-                                         const front::FeatureCurves& curves, const MeshOptions& options,
-                                         double size, const std::string& name, const Progress& progress) {
+// `first` (from mesh_at_size) where its minimum scaled Jacobian is not poor (below
+// kPoorMinimum), else the best of it and the meshes at its size with each remedy its surface
+// allows, a remedy's mesh kept if its minimum is kRemedyGain higher than the best so far, it is
+// no less accurate (each error within its limit or the first mesh's) and it has at most
+// kRemedyHexes times the first's hexes:
+// - the feature curves of strips narrower than 0.3 h treated as smooth (front::PreparedSurface::
+//   close_curve_edges: chamfers, edge breaks): a 40 × 30 × 10 block with a hole, its edges
+//   chamfered 0.3, at h 2.27: minimum 0.013 → 0.303. A smoothed curve lets the boundary cut
+//   across its strip (by about half its width), and where strips are not the worst detail the
+//   minimum moved either way when they were always smoothed (a chamfered L-bracket 0.299 →
+//   0.245, a propeller 0.224 → 0.052);
+// - the surface remeshed finer around its slivers (front::PreparedSurface::sliver_triangles),
+//   where the first mesh has a layer: a block's 0.8 chamfers at h 3.96, 0.212 → 0.350 with 2.6×
+//   the hexes. Done always, it took 39% more time on 39 unseen parts and lowered as many minimums
+//   as it raised (a filleted block 0.350 → 0.096: a patch's border is a jump in edge length; on
+//   a cooker's body one overlapping hex pair there stopped the first layer); without a layer the
+//   poor hexes are the core's, which fills the part (a chair's feet, a wedge's edge), and it
+//   raised none of those.
+// Each costs one more meshing where it runs; they run once, on the size a default-size run keeps.
+constexpr double kPoorMinimum = 0.25, kRemedyGain = 0.05, kRemedyHexes = 4;
+MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const front::SurfaceProjector& on_input,
+                               const front::FeatureCurves& curves, const MeshOptions& options,
+                               const std::string& name, const Progress& progress) {
+  if (options.shell_only || !(first.optimisation.min_scaled_jacobian_after < kPoorMinimum)) return first;
   const auto started = std::chrono::steady_clock::now();
-  MeshResult first = mesh_at_size(input, on_input, curves, options, size, name, progress);
-  if (options.shell_only || options.surface.drop_close_curves || first.close_curve_edges == 0 ||
-      !(first.optimisation.min_scaled_jacobian_after < kPoorMinimum))
-    return first;
-  const double first_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  MeshOptions smoothing = options;
-  smoothing.surface.drop_close_curves = true;
+  const double first_min = first.optimisation.min_scaled_jacobian_after;
   // Kept only as accurate as the first, or within the limits (so its front is checked for that).
   const Accuracy first_accuracy = accuracy(first);
   const Accuracy bound{std::max(first_accuracy.volume, kAccuracyLimit.volume),
                        std::max(first_accuracy.distance, kAccuracyLimit.distance)};
-  std::optional<MeshResult> second;
-  try {
-    second = mesh_at_size(input, on_input, curves, smoothing, size, name,
-                          progress ? Progress([&](const std::string& stage, double f) {
-                            progress(fmt::format("{:<8} (strips smoothed)", stage), f);
-                          })
-                                   : Progress(),
-                          bound);
-  } catch (const MeshingFailure&) {  // no valid mesh this way (or too far off): the first stands
-  } catch (const InputError&) {     // over --max-hexes this way: the same
+  struct Remedy {
+    bool applies;
+    front::SurfaceOptions surface;
+    std::string label, warning;
+  };
+  front::SurfaceOptions smooth_strips = options.surface, refine_slivers = options.surface;
+  smooth_strips.drop_close_curves = refine_slivers.refine_slivers = true;
+  const std::vector<Remedy> remedies{
+      {!options.surface.drop_close_curves && first.close_curve_edges > 0, smooth_strips, "strips smoothed",
+       fmt::format("feature curves on strips narrower than 0.3 h (chamfers, edge breaks; {} input edges) were "
+                   "treated as smooth", first.close_curve_edges)},
+      {!options.surface.refine_slivers && first.sliver_triangles > 0 && !first.hexes_per_layer.empty(), refine_slivers,
+       "slivers refined",
+       fmt::format("the surface was remeshed finer around its {} triangles with corners under 30° (strips or walls "
+                   "narrower than h)", first.sliver_triangles)}};
+  std::optional<MeshResult> best;
+  std::string warning;
+  for (const Remedy& remedy : remedies) {
+    if (!remedy.applies) continue;
+    MeshOptions trial = options;
+    trial.surface = remedy.surface;
+    trial.surface.size = first.size;
+    trial.max_hexes = std::min(options.max_hexes, static_cast<std::size_t>(kRemedyHexes * first.mesh.hexes.size()));
+    std::optional<MeshResult> second;
+    try {
+      second = mesh_at_size(input, on_input, curves, trial, first.size, name,
+                            progress ? Progress([&](const std::string& stage, double f) {
+                              progress(fmt::format("{:<8} ({})", stage, remedy.label), f);
+                            })
+                                     : Progress(),
+                            bound);
+    } catch (const MeshingFailure&) {  // no valid mesh this way (or too far off)
+    } catch (const InputError&) {     // too many hexes this way
+    }
+    const double best_min = (best ? *best : first).optimisation.min_scaled_jacobian_after;
+    if (!second || !(second->optimisation.min_scaled_jacobian_after - best_min >= kRemedyGain) ||
+        !within(accuracy(*second), bound))
+      continue;
+    best = std::move(second);
+    warning = remedy.warning;
   }
-  const double first_min = first.optimisation.min_scaled_jacobian_after;
-  const double gain = second ? second->optimisation.min_scaled_jacobian_after - first_min : 0;
-  if (!(gain >= kStripGain) || !within(accuracy(*second), bound)) {
-    const double all = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    first.seconds.push_back({"strips trial", all - first_seconds});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!best) {
+    first.seconds.push_back({"remedies", seconds});
     return first;
   }
-  second->warnings.push_back(fmt::format("{}: feature curves on strips narrower than 0.3 h (chamfers, edge breaks; {} "
-                                         "input edges) were treated as smooth: with them the minimum scaled Jacobian "
-                                         "was {:.3f}",
-                                         name, first.close_curve_edges, first_min));
-  second->seconds.push_back({"strips trial", first_seconds});
-  return std::move(*second);
+  best->warnings.push_back(fmt::format("{}: {}: without that the minimum scaled Jacobian was {:.3f}", name, warning,
+                                       first_min));
+  // The stages' seconds are the kept mesh's; the first mesh's and the other remedy's go here.
+  double kept = 0;
+  for (const StageSeconds& stage : best->seconds) kept += stage.seconds;
+  double first_all = 0;
+  for (const StageSeconds& stage : first.seconds) first_all += stage.seconds;
+  best->seconds.push_back({"remedies", first_all + seconds - kept});
+  return std::move(*best);
 }
 
 // The size where an error modelled as c·h^p would be `aim`, from `error` at `size`; p fitted to
@@ -394,7 +431,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   const front::SurfaceProjector on_input(input);
   const front::FeatureCurves curves(input, options.surface.feature_angle);
   if (options.surface.size > 0)
-    return mesh_at_size_smoothing_strips(input, on_input, curves, options, first, name, progress);
+    return remedy_poor_minimum(mesh_at_size(input, on_input, curves, options, first, name, progress), input, on_input,
+                               curves, options, name, progress);
   // No size given: the default, and if it is too coarse for a detail of the part (or the mesh
   // fails its check, which in practice happens where h is coarse for a detail), or the mesh is
   // less accurate than kAccuracyLimit, a smaller one, up to kRetries times within --max-hexes — a
@@ -427,7 +465,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       const Progress retry_progress = [&](const std::string& stage, double fraction) {
         progress(fmt::format("{:<8} (retry at h {:.4g})", stage, size), fraction);
       };
-      valid = mesh_at_size_smoothing_strips(input, on_input, curves, options, size, name,
+      valid = mesh_at_size(input, on_input, curves, options, size, name,
                            attempt > 0 && progress ? retry_progress : progress);
       valid_seconds = elapsed();
       tried_seconds += valid_seconds;
@@ -459,6 +497,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     size = next;
   }
   if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
+  valid = remedy_poor_minimum(std::move(*valid), input, on_input, curves, options, name, progress);
   if (tried_seconds > valid_seconds) valid->seconds.push_back({"retries", tried_seconds - valid_seconds});
   if (valid->size != first)
     valid->warnings.insert(valid->warnings.begin(),

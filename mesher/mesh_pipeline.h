@@ -62,6 +62,7 @@ struct MeshResult {
   std::vector<std::pair<std::size_t, double>> layer_trials;
   std::size_t surface_triangles = 0, surface_features = 0;
   std::size_t close_curve_edges = 0;    ///< front::PreparedSurface::close_curve_edges
+  std::size_t sliver_triangles = 0;     ///< front::PreparedSurface::sliver_triangles
   double size = 0;                      ///< the h used
   VoidFill core;
   OptimiseResult optimisation;
@@ -86,10 +87,11 @@ double volume_error(const MeshResult& r);
 /// four times, with a warning saying which size was used. With the layer count automatic and the
 /// mesh's minimum scaled Jacobian below options.fewer_layers_below, the mesh is also made with
 /// one and two layers fewer, not fewer than one (thin cores between close fronts), keeping one
-/// whose minimum is 0.01 higher or reaches that bound. A mesh whose minimum is under 0.25 on a surface
-/// with strips narrower than 0.3 h between feature curves (chamfers, edge breaks) is made again
-/// with those strips' curves treated as smooth, and that one kept if its minimum is 0.05 higher
-/// and it is no less accurate (with a warning).
+/// whose minimum is 0.01 higher or reaches that bound. A mesh whose minimum is under 0.25 (the
+/// size kept, once) is made again with each remedy its surface allows — the curves of strips
+/// narrower than 0.3 h between feature curves (chamfers, edge breaks) treated as smooth, the
+/// surface remeshed finer around its slivers — and the best kept if its minimum is 0.05 higher,
+/// it is no less accurate and has at most 4× the hexes (with a warning).
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.
 using Progress = std::function<void(const std::string& stage, double fraction)>;

@@ -587,10 +587,30 @@ TEST(MeshCommand, ABracketPoorAtItsChamfersIsMeshedAgainWithTheirCurvesSmooth) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string warnings = j["warnings"].dump();
   EXPECT_NE(warnings.find("were treated as smooth"), std::string::npos) << warnings;
-  EXPECT_TRUE(j["seconds"].contains("strips trial"));
+  EXPECT_TRUE(j["seconds"].contains("remedies"));
   const Independent ind = check_file(out);
   expect_valid(ind);
   EXPECT_GT(ind.min_sj, 0.21);  // the first mesh's 0.16 plus the trial's required gain of 0.05
+  expect_follows_input(ind, io::read_surface(input));
+}
+
+TEST(MeshCommand, ABlockPoorAtItsNarrowChamfersIsMeshedAgainWithItsSurfaceRefinedThere) {
+  // tests/data/block_chamfered_0.8.stl: a 50 × 30 × 12 block, every edge chamfered 0.8 (strips
+  // 1.13 wide; tests/bench/cad_parts/block_chamfer_0.8.geo, tessellated by gmsh), at its default
+  // size 3.96. The strips' triangles keep corners near 12° and the first mesh's minimum is 0.23;
+  // smoothing the strips over would put the boundary about 1% of the diagonal off, so that
+  // trial is not kept, but the mesh with the surface remeshed finer around the slivers is, with
+  // a warning. A first mesh over 0.25 would take no trial and fail here: then this part no
+  // longer tests it.
+  const std::string input = test::source("tests/data/block_chamfered_0.8.stl");
+  const auto [r, out, j] = run_mesh(input, "-q", "block_chamfered_08");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string warnings = j["warnings"].dump();
+  EXPECT_NE(warnings.find("remeshed finer around"), std::string::npos) << warnings;
+  EXPECT_TRUE(j["seconds"].contains("remedies"));
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_GT(ind.min_sj, 0.3);
   expect_follows_input(ind, io::read_surface(input));
 }
 

@@ -29,4 +29,5 @@ gmsh -2 "$here/wedge.geo" -format stl -o "$models/wedge.stl" -v 1
 gmsh -2 "$here/flange.geo" -format stl -bin -o "$models/flange.stl" -v 1
 gmsh -2 "$here/cone_and_cube.geo" -format stl -o "$data/cone_and_cube.stl" -v 1
 gmsh -2 "$here/../../tests/bench/cad_parts/lbracket_chamfer_0.5.geo" -format stl -bin -o "$data/lbracket_chamfered.stl" -v 1
+gmsh -2 "$here/../../tests/bench/cad_parts/block_chamfer_0.8.geo" -format stl -bin -o "$data/block_chamfered_0.8.stl" -v 1
 python3 "$here/noisy_blob.py" 6 0.004 "$data/noisy_blob.stl"
