@@ -165,6 +165,22 @@ MeshRun run_mesh(const std::string& input, const std::string& args, const std::s
   return m;
 }
 
+// Meshes `input` (run_mesh) and checks that a poor first mesh's remedy was kept: its warning
+// (containing `warned`), the report's "remedies" seconds, and a valid mesh on the input whose
+// minimum scaled Jacobian is over `min_sj`.
+void expect_remedy_kept(const std::string& input, const std::string& args, const std::string& name,
+                        const std::string& warned, double min_sj) {
+  const auto [r, out, j] = run_mesh(input, args, name);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string warnings = j["warnings"].dump();
+  EXPECT_NE(warnings.find(warned), std::string::npos) << warnings;
+  EXPECT_TRUE(j["seconds"].contains("remedies"));
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_GT(ind.min_sj, min_sj);
+  expect_follows_input(ind, io::read_surface(input));
+}
+
 struct Model {
   std::string file;
   double size;
@@ -582,16 +598,9 @@ TEST(MeshCommand, ABracketPoorAtItsChamfersIsMeshedAgainWithTheirCurvesSmooth) {
   // first mesh that gets over 0.25 with the chamfers kept would not take the trial and fail here:
   // then this part no longer tests it. (At h 3 the first mesh came out 0.20 or 0.14 with the
   // layers' mids and centres left where their smoothing put them or not; at 2.75, 0.16 either way.)
-  const std::string input = test::source("tests/data/lbracket_chamfered.stl");
-  const auto [r, out, j] = run_mesh(input, "--size 2.75 -q", "lbracket_chamfered");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string warnings = j["warnings"].dump();
-  EXPECT_NE(warnings.find("were treated as smooth"), std::string::npos) << warnings;
-  EXPECT_TRUE(j["seconds"].contains("remedies"));
-  const Independent ind = check_file(out);
-  expect_valid(ind);
-  EXPECT_GT(ind.min_sj, 0.21);  // the first mesh's 0.16 plus the trial's required gain of 0.05
-  expect_follows_input(ind, io::read_surface(input));
+  // Over 0.21: the first mesh's 0.16 plus the trial's required gain of 0.05.
+  expect_remedy_kept(test::source("tests/data/lbracket_chamfered.stl"), "--size 2.75 -q", "lbracket_chamfered",
+                     "were treated as smooth", 0.21);
 }
 
 TEST(MeshCommand, ABlockPoorAtItsNarrowChamfersIsMeshedAgainWithItsSurfaceRefinedThere) {
@@ -602,16 +611,8 @@ TEST(MeshCommand, ABlockPoorAtItsNarrowChamfersIsMeshedAgainWithItsSurfaceRefine
   // trial is not kept, but the mesh with the surface remeshed finer around the slivers is, with
   // a warning. A first mesh over 0.25 would take no trial and fail here: then this part no
   // longer tests it.
-  const std::string input = test::source("tests/data/block_chamfered_0.8.stl");
-  const auto [r, out, j] = run_mesh(input, "-q", "block_chamfered_08");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string warnings = j["warnings"].dump();
-  EXPECT_NE(warnings.find("remeshed finer around"), std::string::npos) << warnings;
-  EXPECT_TRUE(j["seconds"].contains("remedies"));
-  const Independent ind = check_file(out);
-  expect_valid(ind);
-  EXPECT_GT(ind.min_sj, 0.3);
-  expect_follows_input(ind, io::read_surface(input));
+  expect_remedy_kept(test::source("tests/data/block_chamfered_0.8.stl"), "-q", "block_chamfered_08",
+                     "remeshed finer around", 0.3);
 }
 
 TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
