@@ -405,11 +405,12 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
   best->warnings.push_back(fmt::format("{}: {}: without that the minimum scaled Jacobian was {:.3f}", name, warning,
                                        first_min));
   // The stages' seconds are the kept mesh's; the first mesh's and the other remedy's go here.
-  double kept = 0;
-  for (const StageSeconds& stage : best->seconds) kept += stage.seconds;
-  double first_all = 0;
-  for (const StageSeconds& stage : first.seconds) first_all += stage.seconds;
-  best->seconds.push_back({"remedies", first_all + seconds - kept});
+  const auto all = [](const std::vector<StageSeconds>& stages) {
+    double sum = 0;
+    for (const StageSeconds& stage : stages) sum += stage.seconds;
+    return sum;
+  };
+  best->seconds.push_back({"remedies", all(first.seconds) + seconds - all(best->seconds)});
   return std::move(*best);
 }
 
