@@ -605,13 +605,15 @@ TEST(MeshCommand, ABracketPoorAtItsChamfersIsMeshedAgainWithTheirCurvesSmooth) {
 
 TEST(MeshCommand, ABlockPoorAtItsNarrowChamfersIsMeshedAgainWithItsSurfaceRefinedThere) {
   // tests/data/block_chamfered_0.8.stl: a 50 × 30 × 12 block, every edge chamfered 0.8 (strips
-  // 1.13 wide; tests/bench/cad_parts/block_chamfer_0.8.geo, tessellated by gmsh), at its default
-  // size 3.96. The strips' triangles keep corners near 12° and the first mesh's minimum is 0.23;
-  // smoothing the strips over would put the boundary about 1% of the diagonal off, so that
-  // trial is not kept, but the mesh with the surface remeshed finer around the slivers is, with
-  // a warning. A first mesh over 0.25 would take no trial and fail here: then this part no
+  // 1.13 wide; tests/bench/cad_parts/block_chamfer_0.8.geo, tessellated by gmsh), at h 3.96, its
+  // default size. The strips' triangles keep corners near 12° and the first mesh's minimum is
+  // 0.232 (0.227 without -march=native); smoothing the strips over would put the boundary about
+  // 1% of the diagonal off, so that trial is not kept, but the mesh with the surface remeshed
+  // finer around the slivers is (0.345; 0.350), with a warning. The size is given: without it,
+  // the sanitizer build's first mesh was 0.51% of the diagonal off and retried at 1.94, where
+  // it is not poor. A first mesh over 0.25 would take no trial and fail here: then this part no
   // longer tests it.
-  expect_remedy_kept(test::source("tests/data/block_chamfered_0.8.stl"), "-q", "block_chamfered_08",
+  expect_remedy_kept(test::source("tests/data/block_chamfered_0.8.stl"), "--size 3.96 -q", "block_chamfered_08",
                      "remeshed finer around", 0.3);
 }
 
