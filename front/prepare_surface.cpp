@@ -529,31 +529,33 @@ void refine_around_slivers(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feat
     }
     for (CFace f : seen_faces) seen[f.idx()] = 0;
   }
-  // The connected patches, each with the finest length wanted in it.
-  std::vector<std::pair<std::vector<CFace>, double>> patches;
-  std::vector<char> taken(m.num_faces(), 0);
-  for (CFace start : m.faces()) {
-    if (wanted[start] == 0 || taken[start.idx()]) continue;
-    std::vector<CFace> patch{start};
-    taken[start.idx()] = 1;
-    double length = wanted[start];
-    for (std::size_t i = 0; i < patch.size(); ++i)
-      for (auto g : CGAL::halfedges_around_face(m.halfedge(patch[i]), m))
-        if (const CFace n = m.face(m.opposite(g)); n != CgalMesh::null_face() && !taken[n.idx()] && wanted[n] > 0) {
-          taken[n.idx()] = 1;
-          length = std::min(length, wanted[n]);
-          patch.push_back(n);
-        }
-    patches.emplace_back(std::move(patch), length);
-  }
+  // The connected patches (CGAL's components, cut at every edge with a side outside them), each
+  // with the finest length wanted in it.
+  auto outside = m.add_property_map<CEdge, bool>("e:outside_patch", false).first;
+  for (CEdge e : m.edges())
+    for (int k = 0; k < 2; ++k)
+      if (const CFace f = m.face(m.halfedge(e, k)); f == CgalMesh::null_face() || wanted[f] == 0) outside[e] = true;
+  auto component = m.add_property_map<CFace, std::size_t>("f:patch", 0).first;
+  const std::size_t components =
+      PMP::connected_components(m, component, CGAL::parameters::edge_is_constrained_map(outside));
+  std::vector<std::pair<std::vector<CFace>, double>> patches(components, {{}, 0.0});
+  for (CFace f : m.faces())
+    if (wanted[f] > 0) {
+      auto& [patch, length] = patches[component[f]];
+      patch.push_back(f);
+      length = patch.size() == 1 ? wanted[f] : std::min(length, wanted[f]);
+    }
+  m.remove_property_map(outside);
+  m.remove_property_map(component);
   m.remove_property_map(wanted);
   // The same settings as the pass at h; a patch's remeshing leaves the faces of the others be.
   for (const auto& [patch, length] : patches)
-    PMP::isotropic_remeshing(patch, 1.05 * length, m,
-                             CGAL::parameters::number_of_iterations(options.iterations)
-                                 .edge_is_constrained_map(feature)
-                                 .vertex_is_constrained_map(corner)
-                                 .number_of_relaxation_steps(3));
+    if (!patch.empty())
+      PMP::isotropic_remeshing(patch, 1.05 * length, m,
+                               CGAL::parameters::number_of_iterations(options.iterations)
+                                   .edge_is_constrained_map(feature)
+                                   .vertex_is_constrained_map(corner)
+                                   .number_of_relaxation_steps(3));
   flip_to_delaunay(m, feature, options.feature_angle);
 }
 

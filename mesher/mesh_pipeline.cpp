@@ -377,7 +377,6 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
     if (!remedy.applies) continue;
     MeshOptions trial = options;
     trial.surface = remedy.surface;
-    trial.surface.size = first.size;
     trial.max_hexes = std::min(options.max_hexes, static_cast<std::size_t>(kRemedyHexes * first.mesh.hexes.size()));
     std::optional<MeshResult> second;
     try {
