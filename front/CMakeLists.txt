@@ -3,5 +3,6 @@ add_library(plaster_front
   quad_front.cpp
   layers.cpp
   collisions.cpp
-  feature_curves.cpp)
+  feature_curves.cpp
+  feature_angles.cpp)
 target_link_libraries(plaster_front PUBLIC plaster_core PRIVATE CGAL::CGAL fmt::fmt)

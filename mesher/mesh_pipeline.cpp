@@ -4,6 +4,7 @@
 #include "front/feature_curves.h"
 #include "mesher/core/error.h"
 #include "mesher/core/hex_faces.h"
+#include "mesher/core/point_text.h"
 #include "mesher/core/quality.h"
 
 #include <fmt/format.h>
@@ -17,6 +18,10 @@
 namespace plaster::mesher {
 
 namespace {
+// A surface whose sharp features allow no minimum scaled Jacobian above this (issue 6's goal)
+// gets a warning saying which feature and where: the user's mesh will be poor there by geometry.
+constexpr double kPoorCeiling = 0.3;
+
 // The boundary quads of a hex mesh as a triangle surface (each quad split along a diagonal).
 SurfaceMesh boundary_surface(const HexMesh& mesh) {
   std::vector<std::array<int, 3>> triangles;
@@ -222,6 +227,15 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   for (char f : surface.feature_edge) base.surface_features += f;
   base.close_curve_edges = surface.close_curve_edges;
   base.sliver_triangles = surface.sliver_triangles;
+  base.sharpest = front::sharpest_features(surface.mesh, surface.feature_edge);
+  if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kPoorCeiling) {
+    const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
+    const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;
+    base.warnings.push_back(fmt::format(
+        "{}: its sharpest feature {} is {:.1f}° at {}: no hex mesh whose boundary follows the feature curves has a "
+        "minimum scaled Jacobian above sin {:.1f}° = {:.3f}",
+        name, edge ? "edge" : "corner", sharpest.degrees, point_text(sharpest.at, 4), sharpest.degrees, ceiling));
+  }
   base.input_volume = surface.volume;
   base.bounding_diagonal = front::bounding_diagonal(input);
   std::vector<Vec3> points;

@@ -1,6 +1,7 @@
 // The whole mesher: surface → layers → void fill → optimisation → self-check, one call.
 #pragma once
 
+#include "front/feature_angles.h"
 #include "front/layers.h"
 #include "front/prepare_surface.h"
 #include "mesher/core/hex_mesh.h"
@@ -63,6 +64,9 @@ struct MeshResult {
   std::size_t surface_triangles = 0, surface_features = 0;
   std::size_t close_curve_edges = 0;    ///< front::PreparedSurface::close_curve_edges
   std::size_t sliver_triangles = 0;     ///< front::PreparedSurface::sliver_triangles
+  /// The prepared surface's sharpest feature edge and corner: no mesh following its feature
+  /// curves has a minimum scaled Jacobian above front::scaled_jacobian_ceiling of them.
+  front::SharpestFeatures sharpest;
   double size = 0;                      ///< the h used
   VoidFill core;
   OptimiseResult optimisation;
@@ -91,7 +95,8 @@ double volume_error(const MeshResult& r);
 /// size kept, once) is made again with each remedy its surface allows — the curves of strips
 /// narrower than 0.3 h between feature curves (chamfers, edge breaks) treated as smooth, the
 /// surface remeshed finer around its slivers — and the best kept if its minimum is 0.05 higher,
-/// it is no less accurate and has at most 4× the hexes (with a warning).
+/// it is no less accurate and has at most 4× the hexes (with a warning). A surface whose features
+/// allow less than 0.3 (MeshResult::sharpest) gets a warning naming the sharpest.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.
 using Progress = std::function<void(const std::string& stage, double fraction)>;

@@ -17,7 +17,8 @@ add_executable(plaster_tests
   test_collisions.cpp
   test_void_fill.cpp
   test_layers.cpp
-  test_feature_curves.cpp)
+  test_feature_curves.cpp
+  test_feature_angles.cpp)
 target_link_libraries(plaster_tests PRIVATE plaster_test_support plaster_mesher plaster_front plaster_merge plaster_io plaster_core GTest::gtest
   GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX CGAL::CGAL)
 add_dependencies(plaster_tests plaster)

@@ -214,6 +214,8 @@ TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   EXPECT_GT(ind.min_sj, c.min_sj);
   EXPECT_GT(ind.mean_sj, 0.5);
   EXPECT_NEAR(j["min_scaled_jacobian"].get<double>(), ind.min_sj, 1e-9);
+  // No mesh does better than the part's sharpest feature allows (the report's ceiling).
+  EXPECT_LE(ind.min_sj, j["surface"]["scaled_jacobian_ceiling"].get<double>());
   EXPECT_TRUE(j["check"]["ok"].get<bool>());
   EXPECT_LE(j["check"]["boundary_distance_over_diagonal"].get<double>(), 0.005);
   EXPECT_LE(boundary_distance(ind, input), 0.005 * bounding_diagonal(input));
@@ -666,6 +668,12 @@ TEST(MeshCommand, FewerLayersThanAskedForAreAWarningWithTheReason) {
   EXPECT_TRUE(std::regex_search(automatic.err, std::regex("no hex layer follows the surface, every hex is a split "
                                                           "tetrahedron: .* near \\([-0-9.e]+, [-0-9.e]+, [-0-9.e]+\\)")))
       << automatic.err;
+  // ... and its 15° edge is named as what bounds the minimum: sin 15° = 0.259.
+  EXPECT_TRUE(std::regex_search(automatic.err, std::regex("its sharpest feature (edge|corner) is 15\\.0° at \\([-0-9.e, ]+\\): "
+                                                          "no hex mesh .* above sin 15\\.0° = 0\\.259")))
+      << automatic.err;
+  EXPECT_NEAR(automatic_json["surface"]["scaled_jacobian_ceiling"].get<double>(), std::sin(15.0 * M_PI / 180), 2e-3);
+  EXPECT_NEAR(automatic_json["surface"]["sharpest_feature_edge"]["degrees"].get<double>(), 15.0, 0.05);
   // Layers that all fit say nothing.
   const auto fits = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
                                       " --size 1.2 --layers 2 -o " + test::scratch("sphere_layers.vtu").string());

@@ -6,9 +6,10 @@
 # blocks and a disc with holes, chamfers and fillets from 0.3 to 3, tessellated the same way),
 # and scan-like organic solids (organic_parts.py: dense
 # marching-cubes surfaces of noisy smooth shapes, one of genus 2). Prints one line per part: exit code, then hexes, layers,
-# min/mean scaled Jacobian, mean corner κ, boundary distance / diagonal, volume error and seconds
-# from the report (or the message for a refused input), and at the end how many parts reach each of
-# issue 6's goals. Not a test: most demos are open surfaces or assemblies of solids
+# min scaled Jacobian and the most its sharpest feature allows (the report's ceiling), mean scaled
+# Jacobian, mean corner κ, boundary distance / diagonal, volume error and seconds from the report
+# (or the message for a refused input), and at the end how many parts reach each of issue 6's
+# goals. Not a test: most demos are open surfaces or assemblies of solids
 # sharing faces, which plaster refuses with exit 2, and that is the point of running them too.
 #   tests/bench/unseen_parts.sh [BUILD_DIR] [WORK_DIR]
 set -uo pipefail
@@ -45,7 +46,7 @@ for f in "$occ_cad"/occ/*.brep "$occ_cad"/step/*.step "$occ_cad"/iges/*.iges; do
   [ -e "$f" ] && (timeout 120 gmsh -2 "$f" -format stl -o "occ_$(basename "${f%.*}")_${f##*.}.stl" -v 0; true) > /dev/null 2>&1
 done
 /usr/bin/python3 "$here/organic_parts.py" . || echo "organic_parts.py failed (needs python3-vtk9)"
-printf '%-28s %4s %8s %6s %7s %7s %7s %9s %8s %7s\n' part exit hexes layers min_sj mean_sj kappa dist/diag vol_err seconds
+printf '%-28s %4s %8s %6s %7s %7s %7s %7s %9s %8s %7s\n' part exit hexes layers min_sj ceiling mean_sj kappa dist/diag vol_err seconds
 meshed=()  # reports of the parts meshed in this run
 for stl in *.stl; do
   name=${stl%.stl}
@@ -61,7 +62,7 @@ name, code, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
 r = json.load(open(name + '.json'))
 c = r['check']
 print(f"{name:<28} {code:>4} {r['hexes']:>8} {r['front']['layers']:>6} {r['min_scaled_jacobian']:>7.3f} "
-      f"{r['mean_scaled_jacobian']:>7.3f} {r['mean_corner_condition']:>7.3f} {c['boundary_distance_over_diagonal']:>9.4f} "
+      f"{r['surface']['scaled_jacobian_ceiling']:>7.3f} {r['mean_scaled_jacobian']:>7.3f} {r['mean_corner_condition']:>7.3f} {c['boundary_distance_over_diagonal']:>9.4f} "
       f"{c['volume_error']:>8.4f} {seconds:>7.1f}")
 EOF
   else
@@ -74,7 +75,9 @@ python3 - "${meshed[@]}" <<'EOF'
 import json, sys
 reports = [json.load(open(f)) for f in sys.argv[1:]]
 def count(test): return sum(1 for r in reports if test(r))
-print(f"{len(reports)} meshed: min SJ >= 0.3 on {count(lambda r: round(r['min_scaled_jacobian'], 3) >= 0.3)}, "
+allowed = [r for r in reports if r['surface']['scaled_jacobian_ceiling'] >= 0.3]
+print(f"{len(reports)} meshed: min SJ >= 0.3 on {count(lambda r: round(r['min_scaled_jacobian'], 3) >= 0.3)} "
+      f"(of the {len(allowed)} whose sharpest feature allows it), "
       f"mean SJ >= 0.75 on {count(lambda r: r['mean_scaled_jacobian'] >= 0.75)}, "
       f"mean corner kappa <= 3.5 on {count(lambda r: r['mean_corner_condition'] <= 3.5)}, "
       f"boundary <= 0.5% of the diagonal on {count(lambda r: r['check']['boundary_distance_over_diagonal'] <= 0.005)}, "

@@ -1,0 +1,36 @@
+// The sharpest angles of a surface's feature curves: the best minimum scaled Jacobian a hex mesh that follows them can have.
+#pragma once
+
+#include "mesher/core/hex_mesh.h"
+#include "mesher/core/surface_mesh.h"
+
+#include <vector>
+
+namespace plaster::front {
+
+/// A feature edge's or corner's angle (degrees) and where it is.
+struct FeatureAngle {
+  double degrees = 360;  ///< 360: none
+  Vec3 at = Vec3::Zero();
+};
+
+/// The sharpest convex feature edge and feature corner of a closed, outward-oriented triangle
+/// surface whose sharp edges are flagged in `feature_edge` (per edge): `edge`, the smallest
+/// interior angle between the two faces of a convex feature edge (180° less OpenMesh's dihedral
+/// angle; at the edge's midpoint), and `corner`, the smallest angle at a vertex between two
+/// feature edges that follow each other around it (the sum of its triangles' angles between
+/// them; at the vertex). Concave edges and corners (over 180°) allow any quality.
+struct SharpestFeatures {
+  FeatureAngle edge, corner;
+};
+SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vector<char>& feature_edge);
+
+/// The largest minimum scaled Jacobian a hex mesh whose boundary follows those features can have:
+/// sin of the sharper of the two, or 1 from 90° up. At a corner of angle α between two feature
+/// curves some boundary quad has both curves as edges, so some hex corner has two edges at α or
+/// less and a scaled Jacobian of at most sin α; at a convex edge of angle β every edge of a hex
+/// corner there lies in the wedge, so some corner has an edge along a face and one inside the
+/// wedge, at most β from that face's plane: at most sin β.
+double scaled_jacobian_ceiling(const SharpestFeatures& sharpest);
+
+}  // namespace plaster::front
