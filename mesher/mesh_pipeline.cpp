@@ -357,7 +357,9 @@ constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside 
 //   as it raised (a filleted block 0.350 → 0.096: a patch's border is a jump in edge length; on
 //   a cooker's body one overlapping hex pair there stopped the first layer); without a layer the
 //   poor hexes are the core's, which fills the part (a chair's feet, a wedge's edge), and it
-//   raised none of those.
+//   raised none of those. It keeps the feature curves, so not where the mesh is already within
+//   kRemedyGain of what they allow (front::scaled_jacobian_ceiling): a hybrid demo's 10.8° corner
+//   between two curves allows 0.188; its mesh has 0.155, and the trial's, with 1.5× the hexes, too.
 // Each costs one more meshing where it runs; they run once, on the size a default-size run keeps.
 constexpr double kPoorMinimum = 0.25, kRemedyGain = 0.05, kRemedyHexes = 4;
 MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const front::SurfaceProjector& on_input,
@@ -381,7 +383,9 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
       {!options.surface.drop_close_curves && first.close_curve_edges > 0, smooth_strips, "strips smoothed",
        fmt::format("feature curves on strips narrower than 0.3 h (chamfers, edge breaks; {} input edges) were "
                    "treated as smooth", first.close_curve_edges)},
-      {!options.surface.refine_slivers && first.sliver_triangles > 0 && !first.hexes_per_layer.empty(), refine_slivers,
+      {!options.surface.refine_slivers && first.sliver_triangles > 0 && !first.hexes_per_layer.empty() &&
+           front::scaled_jacobian_ceiling(first.sharpest) - first_min >= kRemedyGain,
+       refine_slivers,
        "slivers refined",
        fmt::format("the surface was remeshed finer around its {} triangles with corners under 30° (strips or walls "
                    "narrower than h)", first.sliver_triangles)}};

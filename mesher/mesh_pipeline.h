@@ -94,9 +94,10 @@ double volume_error(const MeshResult& r);
 /// whose minimum is 0.01 higher or reaches that bound. A mesh whose minimum is under 0.25 (the
 /// size kept, once) is made again with each remedy its surface allows — the curves of strips
 /// narrower than 0.3 h between feature curves (chamfers, edge breaks) treated as smooth, the
-/// surface remeshed finer around its slivers — and the best kept if its minimum is 0.05 higher,
-/// it is no less accurate and has at most 4× the hexes (with a warning). A surface whose features
-/// allow less than 0.3 (MeshResult::sharpest) gets a warning naming the sharpest.
+/// surface remeshed finer around its slivers, unless the mesh is within 0.05 of what the feature
+/// curves allow (MeshResult::sharpest) — and the best kept if its minimum is 0.05 higher, it is
+/// no less accurate and has at most 4× the hexes (with a warning). A surface whose features allow
+/// less than 0.3 gets a warning naming the sharpest.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.
 using Progress = std::function<void(const std::string& stage, double fraction)>;
