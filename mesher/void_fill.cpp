@@ -2,6 +2,7 @@
 #include "mesher/void_fill.h"
 
 #include "mesher/core/error.h"
+#include "mesher/core/point_text.h"
 #include "mesher/core/quality.h"
 #include "mesher/self_check.h"
 
@@ -204,6 +205,24 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   std::vector<char> removed(tets.size(), 0);
   if (front_is_boundary) removed = tets_flat_on_front(tets, mesh.points, inner);
   out.peeled = static_cast<std::size_t>(std::count(removed.begin(), removed.end(), 1));
+  // A tet flat to rounding with all four vertices on the boundary front splits into flat hexes
+  // that no move of its nodes can mend (they slide on the surface's plane there). TetGen, exact, makes them where front
+  // faces lie on one plane but for the last bits of their coordinates: two components of the
+  // part in contact face to face (a chair's stacked parts, at some sizes) leave a gap or an
+  // overlap a few ulps thick. Said here, not as the self-check's flat corner.
+  for (std::size_t t = 0; t < tets.size() && front_is_boundary; ++t) {
+    const auto& q = tets[t];
+    if (removed[t] || !std::all_of(q.begin(), q.end(), [&](int v) { return local.count(v) > 0; })) continue;
+    double longest = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) longest = std::max(longest, (mesh.points[q[i]] - mesh.points[q[j]]).norm());
+    const Vec3 &p0 = mesh.points[q[0]], &p1 = mesh.points[q[1]], &p2 = mesh.points[q[2]], &p3 = mesh.points[q[3]];
+    if (std::abs((p1 - p0).dot((p2 - p0).cross(p3 - p0))) > 1e-9 * longest * longest * longest) continue;
+    throw MeshingFailure(fmt::format(
+        "{}: the core has a tetrahedron flat to rounding at {}, between faces of the surface that lie on one "
+        "plane but for the last bits of their coordinates (parts in contact face to face?); another --size may "
+        "avoid it", name, point_text((p0 + p1 + p2 + p3) / 4.0, 4)));
+  }
 
   // Mid and centre nodes: the front's on its edges and triangles, new ones inside.
   std::map<Key2, int> mid;

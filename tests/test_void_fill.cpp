@@ -2,8 +2,10 @@
 // that surface nodes inverted or flattened.
 #include "mesher/void_fill.h"
 
+#include "front/layers.h"
 #include "front/prepare_surface.h"
 #include "io/surface_io.h"
+#include "mesher/core/error.h"
 #include "mesher/core/quality.h"
 #include "mesher/self_check.h"
 #include "tests/support/run_command.h"
@@ -11,7 +13,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <map>
+#include <regex>
 
 using namespace plaster;
 
@@ -64,6 +68,40 @@ TEST(VoidFill, ARidgeThatIsAFeatureOrBentFarIsKept) {
   // rise 0.5: the top triangles bend by 39°, a 141° dihedral, below kFlatDihedral.
   const RidgedBox bent = ridged_box(0.5, false);
   EXPECT_EQ(mesher::tets_flat_on_front(bent.tets, bent.points, bent.front), std::vector<char>(6, 0));
+}
+
+TEST(VoidFill, TetsFlatToRoundingBetweenPartsInContactAreAnErrorSayingWhere) {
+  // tests/data/touching_parts_front.off, exact: where two of the chair's parts touch, TetGen fills
+  // a gap a few ulps thick with tets whose vertices are all on the surface's plane z = 51.343.
+  // Their split hexes are flat and stay so; without this error the self-check refused the
+  // mesh for a flat corner (scaled Jacobian 2e-15), naming neither the cause nor a remedy.
+  std::ifstream in(test::source("tests/data/touching_parts_front.off"));
+  std::string line;
+  std::getline(in, line);
+  while (in.peek() == '#') std::getline(in, line);
+  std::size_t vertices = 0, triangles = 0, edges = 0;
+  in >> vertices >> triangles >> edges;
+  std::vector<Vec3> points(vertices);
+  for (Vec3& p : points) in >> p.x() >> p.y() >> p.z();  // 17 digits: the doubles as they were
+  std::vector<std::array<int, 3>> corners(triangles);
+  for (auto& t : corners) {
+    int n = 0;
+    in >> n >> t[0] >> t[1] >> t[2];
+  }
+  ASSERT_TRUE(in) << "unreadable test surface";
+  front::PreparedSurface surface;
+  surface.mesh = triangle_surface(points, corners);
+  surface.feature_edge = front::sharp_edges(surface.mesh, 40);
+  HexMesh mesh;
+  const front::Front f = front::make_front(surface, mesh.points);
+  try {
+    mesher::fill_void(mesh, f, "chair");
+    FAIL() << "no error";
+  } catch (const MeshingFailure& e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("chair: the core has a tetrahedron flat to rounding at "
+                                                        "\\([0-9.]+, [0-9.]+, 51\\.34\\)")))
+        << e.what();
+  }
 }
 
 namespace {
