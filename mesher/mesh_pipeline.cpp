@@ -204,6 +204,22 @@ struct Accuracy {
 constexpr Accuracy kAccuracyLimit{0.01, 0.005};
 bool within(const Accuracy& a, const Accuracy& bound) { return a.volume <= bound.volume && a.distance <= bound.distance; }
 
+// The prepared surface's sharp edges that lie along the input's feature curves, those the mesh
+// follows: their mid nodes slide along the curves (front::slide_on_input, within 0.05 h), so the
+// angles between them bound the mesh (front::scaled_jacobian_ceiling). Not the curves of strips
+// treated as smooth, and not edges the remesher laid across such a strip, though they may be as sharp.
+std::vector<char> followed_features(const front::PreparedSurface& surface, const front::FeatureCurves& curves) {
+  std::vector<char> followed = surface.feature_edge;
+  const SurfaceMesh& m = surface.mesh;
+  for (auto e : m.edges()) {
+    if (!followed[e.idx()]) continue;
+    const auto h = m.halfedge_handle(e, 0);
+    const OpenMesh::Vec3d mid = 0.5 * (m.point(m.from_vertex_handle(h)) + m.point(m.to_vertex_handle(h)));
+    followed[e.idx()] = curves.curve_at({mid[0], mid[1], mid[2]}, 0.05 * surface.size) >= 0;
+  }
+  return followed;
+}
+
 // The whole pipeline at one size. `on_input`: closest points on `input`, for the front's mid and
 // centre nodes, the first layer's and the optimiser's sliding surface nodes (one AABB tree for
 // every stage and every size tried); `curves`: the input's feature curves, for the optimiser's
@@ -227,7 +243,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   for (char f : surface.feature_edge) base.surface_features += f;
   base.close_curve_edges = surface.close_curve_edges;
   base.sliver_triangles = surface.sliver_triangles;
-  base.sharpest = front::sharpest_features(surface.mesh, surface.feature_edge);
+  base.sharpest = front::sharpest_features(surface.mesh, followed_features(surface, curves));
   if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kPoorCeiling) {
     const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
     const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;

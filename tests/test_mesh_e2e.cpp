@@ -178,6 +178,8 @@ void expect_remedy_kept(const std::string& input, const std::string& args, const
   const Independent ind = check_file(out);
   expect_valid(ind);
   EXPECT_GT(ind.min_sj, min_sj);
+  // No mesh is above what the feature curves it follows allow.
+  EXPECT_LE(ind.min_sj, j["surface"]["scaled_jacobian_ceiling"].get<double>());
   expect_follows_input(ind, io::read_surface(input));
 }
 
@@ -603,6 +605,21 @@ TEST(MeshCommand, ABracketPoorAtItsChamfersIsMeshedAgainWithTheirCurvesSmooth) {
   // Over 0.21: the first mesh's 0.16 plus the trial's required gain of 0.05.
   expect_remedy_kept(test::source("tests/data/lbracket_chamfered.stl"), "--size 2.75 -q", "lbracket_chamfered",
                      "were treated as smooth", 0.21);
+}
+
+TEST(MeshCommand, TheCeilingCountsOnlyTheFeatureCurvesTheMeshFollows) {
+  // The same block at h 5.54: its mesh with the strips' curves treated as smooth is kept (0.234
+  // from 0.150). Its remeshed surface still has sharp edges there, laid across the strips, one
+  // 11.9° from a chamfer's curve: counted as features they gave a ceiling of 0.206, under the
+  // mesh's minimum, as the mesh's nodes on them slide on the surface, not along a curve.
+  // (At that size the boundary may be 0.3 h off, over 0.5% of the diagonal.)
+  const auto [r, out, j] = run_mesh(test::source("tests/data/block_chamfered_0.8.stl"), "--size 5.54 -q",
+                                    "block_chamfered_08_coarse");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(j["warnings"].dump().find("were treated as smooth"), std::string::npos) << j["warnings"].dump();
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_LE(ind.min_sj, j["surface"]["scaled_jacobian_ceiling"].get<double>());
 }
 
 TEST(MeshCommand, ABlockPoorAtItsNarrowChamfersIsMeshedAgainWithItsSurfaceRefinedThere) {
