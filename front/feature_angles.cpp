@@ -7,7 +7,6 @@
 namespace plaster::front {
 
 namespace {
-Vec3 to_vec(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
 double degrees(double radians) { return radians * 180.0 / M_PI; }
 }  // namespace
 
@@ -20,7 +19,7 @@ SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vect
     const double dihedral = triangles.calc_dihedral_angle(e);
     if (!(dihedral > 0)) continue;
     if (const double angle = 180.0 - degrees(dihedral); angle < s.edge.degrees)
-      s.edge = {angle, to_vec(0.5 * (triangles.point(triangles.to_vertex_handle(triangles.halfedge_handle(e, 0))) +
+      s.edge = {angle, to_vec3(0.5 * (triangles.point(triangles.to_vertex_handle(triangles.halfedge_handle(e, 0))) +
                                      triangles.point(triangles.from_vertex_handle(triangles.halfedge_handle(e, 0)))))};
   }
   for (auto v : triangles.vertices()) {
@@ -39,7 +38,7 @@ SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vect
       sector += degrees(triangles.calc_sector_angle(in));
       h = triangles.opposite_halfedge_handle(in);
       if (is_feature(h)) {
-        if (sector < s.corner.degrees) s.corner = {sector, to_vec(triangles.point(v))};
+        if (sector < s.corner.degrees) s.corner = {sector, to_vec3(triangles.point(v))};
         sector = 0;
       }
     } while (h != start);

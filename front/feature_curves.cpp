@@ -46,10 +46,7 @@ struct FeatureCurves::Tree {
 
 FeatureCurves::FeatureCurves(const SurfaceMesh& triangles, double angle) : tree_(std::make_unique<Tree>()) {
   const std::vector<char> sharp = sharp_edges(triangles, angle);
-  const auto position = [&](SurfaceMesh::VertexHandle v) {
-    const auto& p = triangles.point(v);
-    return Vec3(p[0], p[1], p[2]);
-  };
+  const auto position = [&](SurfaceMesh::VertexHandle v) { return to_vec3(triangles.point(v)); };
   // Sharp edges at each vertex, then the vertices where curves pass through (two sharp edges,
   // turning less than 5°). A node sliding past a vertex where the input's curve bends more would
   // cut that corner of the input: on a CAD cylinder's 48-gon rims (7.5° a vertex) that took the

@@ -7,10 +7,7 @@ namespace plaster::front {
 
 QuadFront split_into_quads(const SurfaceMesh& m) {
   QuadFront q;
-  for (auto v : m.vertices()) {
-    const auto& p = m.point(v);
-    q.points.emplace_back(p[0], p[1], p[2]);
-  }
+  for (auto v : m.vertices()) q.points.push_back(to_vec3(m.point(v)));
   const int first_mid = static_cast<int>(q.points.size());
   for (auto e : m.edges()) {
     const auto h = m.halfedge_handle(e, 0);

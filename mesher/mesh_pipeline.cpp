@@ -214,8 +214,8 @@ std::vector<char> followed_features(const front::PreparedSurface& surface, const
   for (auto e : m.edges()) {
     if (!followed[e.idx()]) continue;
     const auto h = m.halfedge_handle(e, 0);
-    const OpenMesh::Vec3d mid = 0.5 * (m.point(m.from_vertex_handle(h)) + m.point(m.to_vertex_handle(h)));
-    followed[e.idx()] = curves.curve_at({mid[0], mid[1], mid[2]}, 0.05 * surface.size) >= 0;
+    const Vec3 mid = to_vec3(0.5 * (m.point(m.from_vertex_handle(h)) + m.point(m.to_vertex_handle(h))));
+    followed[e.idx()] = curves.curve_at(mid, 0.05 * surface.size) >= 0;
   }
   return followed;
 }

@@ -64,8 +64,9 @@ struct MeshResult {
   std::size_t surface_triangles = 0, surface_features = 0;
   std::size_t close_curve_edges = 0;    ///< front::PreparedSurface::close_curve_edges
   std::size_t sliver_triangles = 0;     ///< front::PreparedSurface::sliver_triangles
-  /// The prepared surface's sharpest feature edge and corner: no mesh following its feature
-  /// curves has a minimum scaled Jacobian above front::scaled_jacobian_ceiling of them.
+  /// The sharpest edge and corner of the prepared surface's sharp edges along the input's feature
+  /// curves, which the mesh follows: its minimum scaled Jacobian is at most
+  /// front::scaled_jacobian_ceiling of them.
   front::SharpestFeatures sharpest;
   double size = 0;                      ///< the h used
   VoidFill core;

@@ -205,11 +205,12 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   std::vector<char> removed(tets.size(), 0);
   if (front_is_boundary) removed = tets_flat_on_front(tets, mesh.points, inner);
   out.peeled = static_cast<std::size_t>(std::count(removed.begin(), removed.end(), 1));
-  // A tet flat to rounding with all four vertices on the boundary front splits into flat hexes
-  // that no move of its nodes can mend (they slide on the surface's plane there). TetGen, exact, makes them where front
-  // faces lie on one plane but for the last bits of their coordinates: two components of the
-  // part in contact face to face (a chair's stacked parts, at some sizes) leave a gap or an
-  // overlap a few ulps thick. Said here, not as the self-check's flat corner.
+  // A tet flat to rounding (6 × volume at most 1e-9 of its longest edge cubed) with all four
+  // vertices on the boundary front splits into flat hexes that no move of its nodes can mend
+  // (they slide on the surface's plane there). TetGen, exact, makes them where front faces lie on
+  // one plane but for the last bits of their coordinates: two components of the part in contact
+  // face to face (a chair's stacked parts, at some sizes) leave a gap or an overlap a few ulps
+  // thick. Said here, not as the self-check's flat corner.
   for (std::size_t t = 0; t < tets.size() && front_is_boundary; ++t) {
     const auto& q = tets[t];
     if (removed[t] || !std::all_of(q.begin(), q.end(), [&](int v) { return local.count(v) > 0; })) continue;

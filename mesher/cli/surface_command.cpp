@@ -19,7 +19,7 @@ namespace {
 void write_polygon_surface(const std::string& path, const SurfaceMesh& mesh) {
   if (io::lower_extension(path) != ".vtu") return io::write_surface(path, mesh);
   std::vector<Vec3> points;
-  for (auto v : mesh.vertices()) points.emplace_back(mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]);
+  for (auto v : mesh.vertices()) points.push_back(to_vec3(mesh.point(v)));
   std::vector<std::vector<int>> polygons;
   for (auto f : mesh.faces()) {
     polygons.emplace_back();

@@ -17,6 +17,9 @@ struct SurfaceTraits : OpenMesh::DefaultTraits {
 /// Triangles and quads (OFF can hold both); halfedge connectivity from OpenMesh.
 using SurfaceMesh = OpenMesh::PolyMesh_ArrayKernelT<SurfaceTraits>;
 
+/// An OpenMesh point as a mesh point.
+inline Vec3 to_vec3(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
+
 /// `triangles` (ids into `points`) as a surface mesh holding only the points they use, numbered in
 /// the order the triangles first reach them.
 SurfaceMesh triangle_surface(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
