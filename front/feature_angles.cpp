@@ -46,6 +46,19 @@ SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vect
   return s;
 }
 
+std::vector<char> edges_along_curves(const SurfaceMesh& triangles, const std::vector<char>& feature_edge,
+                                     const FeatureCurves& curves, double tolerance) {
+  std::vector<char> along = feature_edge;
+  for (auto e : triangles.edges()) {
+    if (!along[e.idx()]) continue;
+    const auto h = triangles.halfedge_handle(e, 0);
+    const Vec3 mid = to_vec3(0.5 * (triangles.point(triangles.from_vertex_handle(h)) +
+                                    triangles.point(triangles.to_vertex_handle(h))));
+    along[e.idx()] = curves.curve_at(mid, tolerance) >= 0;
+  }
+  return along;
+}
+
 double scaled_jacobian_ceiling(const SharpestFeatures& sharpest) {
   const double angle = std::min(sharpest.edge.degrees, sharpest.corner.degrees);
   return angle >= 90 ? 1.0 : std::sin(angle * M_PI / 180.0);

@@ -1,6 +1,7 @@
 // The sharpest angles of a surface's feature curves: the best minimum scaled Jacobian a hex mesh that follows them can have.
 #pragma once
 
+#include "front/feature_curves.h"
 #include "mesher/core/hex_mesh.h"
 #include "mesher/core/surface_mesh.h"
 
@@ -24,6 +25,13 @@ struct SharpestFeatures {
   FeatureAngle edge, corner;
 };
 SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vector<char>& feature_edge);
+
+/// The edges flagged in `feature_edge` whose midpoint is within `tolerance` of one of `curves`
+/// (the input's): those a mesh whose nodes slide along the input's curves follows — not the
+/// curves of strips treated as smooth, nor edges a remesher laid across such a strip, though they
+/// may be as sharp.
+std::vector<char> edges_along_curves(const SurfaceMesh& triangles, const std::vector<char>& feature_edge,
+                                     const FeatureCurves& curves, double tolerance);
 
 /// The largest minimum scaled Jacobian a hex mesh whose boundary follows those features can have:
 /// sin of the sharper of the two, or 1 from 90° up. At a corner of angle α between two feature

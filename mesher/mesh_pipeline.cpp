@@ -204,22 +204,6 @@ struct Accuracy {
 constexpr Accuracy kAccuracyLimit{0.01, 0.005};
 bool within(const Accuracy& a, const Accuracy& bound) { return a.volume <= bound.volume && a.distance <= bound.distance; }
 
-// The prepared surface's sharp edges that lie along the input's feature curves, those the mesh
-// follows: their mid nodes slide along the curves (front::slide_on_input, within 0.05 h), so the
-// angles between them bound the mesh (front::scaled_jacobian_ceiling). Not the curves of strips
-// treated as smooth, and not edges the remesher laid across such a strip, though they may be as sharp.
-std::vector<char> followed_features(const front::PreparedSurface& surface, const front::FeatureCurves& curves) {
-  std::vector<char> followed = surface.feature_edge;
-  const SurfaceMesh& m = surface.mesh;
-  for (auto e : m.edges()) {
-    if (!followed[e.idx()]) continue;
-    const auto h = m.halfedge_handle(e, 0);
-    const Vec3 mid = to_vec3(0.5 * (m.point(m.from_vertex_handle(h)) + m.point(m.to_vertex_handle(h))));
-    followed[e.idx()] = curves.curve_at(mid, 0.05 * surface.size) >= 0;
-  }
-  return followed;
-}
-
 // The whole pipeline at one size. `on_input`: closest points on `input`, for the front's mid and
 // centre nodes, the first layer's and the optimiser's sliding surface nodes (one AABB tree for
 // every stage and every size tried); `curves`: the input's feature curves, for the optimiser's
@@ -243,7 +227,10 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   for (char f : surface.feature_edge) base.surface_features += f;
   base.close_curve_edges = surface.close_curve_edges;
   base.sliver_triangles = surface.sliver_triangles;
-  base.sharpest = front::sharpest_features(surface.mesh, followed_features(surface, curves));
+  // The angles between the sharp edges the mesh follows bound it: their mid nodes slide along the
+  // input's curves (within 0.05 h, front::slide_on_input).
+  base.sharpest = front::sharpest_features(
+      surface.mesh, front::edges_along_curves(surface.mesh, surface.feature_edge, curves, 0.05 * surface.size));
   if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kPoorCeiling) {
     const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
     const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;

@@ -399,6 +399,15 @@ TEST(SurfaceCommand, WritesPreparedTrianglesOrQuadsAndRefusesBadInput) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const SurfaceMesh l = io::read_surface(dir / "l.off");
   EXPECT_EQ(euler(l), 2);
+  // The L-bracket's corners and edges are 90° (its inner edge concave): nothing to say.
+  EXPECT_EQ(r.err.find("at most"), std::string::npos) << r.err;
+  // The wedge's 15° edge: what a hex mesh of it can reach, as plaster mesh reports it.
+  r = test::run_command(plaster + " surface " + test::source("models/wedge.stl") + " -o " + (dir / "w.off").string() +
+                        " --size 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("a hex mesh following its feature curves has a minimum scaled Jacobian of at most 0.259"),
+            std::string::npos)
+      << r.err;
   r = test::run_command(plaster + " surface " + test::source("models/lbracket.stl") + " -o " +
                         (dir / "q.obj").string() + " --size 2 --quads");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -1,4 +1,6 @@
 // `plaster surface IN -o OUT`: the prepared surface the mesher starts from (or its quad front).
+#include "front/feature_angles.h"
+#include "front/feature_curves.h"
 #include "front/prepare_surface.h"
 #include "front/quad_front.h"
 #include "io/file_names.h"
@@ -78,8 +80,17 @@ Action add_surface_command(CLI::App& app) {
     if (!o->quiet) {
       std::size_t features = 0;
       for (char f : s.feature_edge) features += f;
-      fmt::print(stderr, "{}: {} triangles, {} vertices, h = {:.4g}, {} feature edges, {} components\n",
-                 o->output, s.mesh.n_faces(), s.mesh.n_vertices(), s.size, features, s.components);
+      fmt::print(stderr, "{}: {} triangles, {} vertices, h = {:.4g}, {} feature edges, {} components", o->output,
+                 s.mesh.n_faces(), s.mesh.n_vertices(), s.size, features, s.components);
+      // What the mesh of it can reach, as plaster mesh reports it (the edges along the input's
+      // curves, which its nodes follow).
+      const front::FeatureCurves curves(input, o->surface.feature_angle);
+      const auto sharpest = front::sharpest_features(
+          s.mesh, front::edges_along_curves(s.mesh, s.feature_edge, curves, 0.05 * s.size));
+      if (const double ceiling = front::scaled_jacobian_ceiling(sharpest); ceiling < 1)
+        fmt::print(stderr, "; a hex mesh following its feature curves has a minimum scaled Jacobian of at most {:.3f}",
+                   ceiling);
+      fmt::print(stderr, "\n");
     }
     return 0;
   };
