@@ -130,10 +130,9 @@ std::function<Vec3(int, const Vec3&)> slide_on_input(const std::vector<Vec3>& po
                                                      const std::vector<char>& on_feature,
                                                      const SurfaceProjector& input, const FeatureCurves& curves,
                                                      double size, std::vector<char>& mobility) {
-  // 0.05 h: the remesher's repair of needles moves the surface by no more.
   std::vector<int> curve_of(on_feature.size(), -1);
   for (std::size_t v = 0; v < on_feature.size(); ++v) {
-    if (on_feature[v]) curve_of[v] = curves.curve_at(points[v], 0.05 * size);
+    if (on_feature[v]) curve_of[v] = curves.curve_at(points[v], kOnCurve * size);
     mobility[v] = on_feature[v] && curve_of[v] < 0 ? kFixed : kSlides;
   }
   return [curve_of = std::move(curve_of), &input, &curves](int v, const Vec3& p) {

@@ -40,8 +40,12 @@ class FeatureCurves {
 
 class SurfaceProjector;
 
+/// × h: how close to one of the input's feature curves a surface node must be to slide along it
+/// (the remesher's repair of needles moves the surface by no more).
+inline constexpr double kOnCurve = 0.05;
+
 /// How the optimiser moves the surface nodes [0, on_feature.size()) of `points`: a node on a
-/// sharp feature within 0.05 h of one of the input's feature curves slides along it, other
+/// sharp feature within kOnCurve h of one of the input's feature curves slides along it, other
 /// feature nodes (at the curves' ends, where they meet or turn) stay, the rest slide on the
 /// input. Sets those nodes' `mobility` and returns the projection of a sliding node (safe to call
 /// from several threads; it refers to `input` and `curves`).

@@ -228,9 +228,10 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   base.close_curve_edges = surface.close_curve_edges;
   base.sliver_triangles = surface.sliver_triangles;
   // The angles between the sharp edges the mesh follows bound it: their mid nodes slide along the
-  // input's curves (within 0.05 h, front::slide_on_input).
+  // input's curves (front::slide_on_input).
   base.sharpest = front::sharpest_features(
-      surface.mesh, front::edges_along_curves(surface.mesh, surface.feature_edge, curves, 0.05 * surface.size));
+      surface.mesh,
+      front::edges_along_curves(surface.mesh, surface.feature_edge, curves, front::kOnCurve * surface.size));
   if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kPoorCeiling) {
     const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
     const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;

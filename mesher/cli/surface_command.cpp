@@ -86,7 +86,7 @@ Action add_surface_command(CLI::App& app) {
       // curves, which its nodes follow).
       const front::FeatureCurves curves(input, o->surface.feature_angle);
       const auto sharpest = front::sharpest_features(
-          s.mesh, front::edges_along_curves(s.mesh, s.feature_edge, curves, 0.05 * s.size));
+          s.mesh, front::edges_along_curves(s.mesh, s.feature_edge, curves, front::kOnCurve * s.size));
       if (const double ceiling = front::scaled_jacobian_ceiling(sharpest); ceiling < 1)
         fmt::print(stderr, "; a hex mesh following its feature curves has a minimum scaled Jacobian of at most {:.3f}",
                    ceiling);
