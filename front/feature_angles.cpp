@@ -46,17 +46,16 @@ SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vect
   return s;
 }
 
-std::vector<char> edges_along_curves(const SurfaceMesh& triangles, const std::vector<char>& feature_edge,
-                                     const FeatureCurves& curves, double tolerance) {
-  std::vector<char> along = feature_edge;
-  for (auto e : triangles.edges()) {
+SharpestFeatures sharpest_followed_features(const PreparedSurface& surface, const FeatureCurves& curves) {
+  const SurfaceMesh& m = surface.mesh;
+  std::vector<char> along = surface.feature_edge;
+  for (auto e : m.edges()) {
     if (!along[e.idx()]) continue;
-    const auto h = triangles.halfedge_handle(e, 0);
-    const Vec3 mid = to_vec3(0.5 * (triangles.point(triangles.from_vertex_handle(h)) +
-                                    triangles.point(triangles.to_vertex_handle(h))));
-    along[e.idx()] = curves.curve_at(mid, tolerance) >= 0;
+    const auto h = m.halfedge_handle(e, 0);
+    const Vec3 mid = to_vec3(0.5 * (m.point(m.from_vertex_handle(h)) + m.point(m.to_vertex_handle(h))));
+    along[e.idx()] = curves.curve_at(mid, kOnCurve * surface.size) >= 0;
   }
-  return along;
+  return sharpest_features(m, along);
 }
 
 double scaled_jacobian_ceiling(const SharpestFeatures& sharpest) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "front/feature_curves.h"
+#include "front/prepare_surface.h"
 #include "mesher/core/hex_mesh.h"
 #include "mesher/core/surface_mesh.h"
 
@@ -26,12 +27,11 @@ struct SharpestFeatures {
 };
 SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vector<char>& feature_edge);
 
-/// The edges flagged in `feature_edge` whose midpoint is within `tolerance` of one of `curves`
-/// (the input's): those a mesh whose nodes slide along the input's curves follows — not the
-/// curves of strips treated as smooth, nor edges a remesher laid across such a strip, though they
-/// may be as sharp.
-std::vector<char> edges_along_curves(const SurfaceMesh& triangles, const std::vector<char>& feature_edge,
-                                     const FeatureCurves& curves, double tolerance);
+/// sharpest_features of a prepared surface's sharp edges that lie along the input's feature
+/// curves `curves` (their midpoint within kOnCurve h): those a mesh follows, its nodes sliding
+/// along the curves (slide_on_input) — not the curves of strips treated as smooth, nor edges the
+/// remesher laid across such a strip, though they may be as sharp.
+SharpestFeatures sharpest_followed_features(const PreparedSurface& surface, const FeatureCurves& curves);
 
 /// The largest minimum scaled Jacobian a hex mesh whose boundary follows those features can have:
 /// sin of the sharper of the two, or 1 from 90° up. At a corner of angle α between two feature

@@ -227,11 +227,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   for (char f : surface.feature_edge) base.surface_features += f;
   base.close_curve_edges = surface.close_curve_edges;
   base.sliver_triangles = surface.sliver_triangles;
-  // The angles between the sharp edges the mesh follows bound it: their mid nodes slide along the
-  // input's curves (front::slide_on_input).
-  base.sharpest = front::sharpest_features(
-      surface.mesh,
-      front::edges_along_curves(surface.mesh, surface.feature_edge, curves, front::kOnCurve * surface.size));
+  base.sharpest = front::sharpest_followed_features(surface, curves);
   if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kPoorCeiling) {
     const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
     const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;

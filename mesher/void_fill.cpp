@@ -213,12 +213,14 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   // thick. Said here, not as the self-check's flat corner.
   for (std::size_t t = 0; t < tets.size() && front_is_boundary; ++t) {
     const auto& q = tets[t];
-    if (removed[t] || !std::all_of(q.begin(), q.end(), [&](int v) { return local.count(v) > 0; })) continue;
+    if (removed[t]) continue;
     double longest = 0;
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) longest = std::max(longest, (mesh.points[q[i]] - mesh.points[q[j]]).norm());
     const Vec3 &p0 = mesh.points[q[0]], &p1 = mesh.points[q[1]], &p2 = mesh.points[q[2]], &p3 = mesh.points[q[3]];
-    if (std::abs((p1 - p0).dot((p2 - p0).cross(p3 - p0))) > 1e-9 * longest * longest * longest) continue;
+    if (std::abs((p1 - p0).dot((p2 - p0).cross(p3 - p0))) > 1e-9 * longest * longest * longest ||
+        !std::all_of(q.begin(), q.end(), [&](int v) { return local.count(v) > 0; }))
+      continue;
     throw MeshingFailure(fmt::format(
         "{}: the core has a tetrahedron flat to rounding at {}, between faces of the surface that lie on one "
         "plane but for the last bits of their coordinates (parts in contact face to face?); another --size may "

@@ -13,7 +13,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <regex>
 
@@ -75,22 +74,8 @@ TEST(VoidFill, TetsFlatToRoundingBetweenPartsInContactAreAnErrorSayingWhere) {
   // a gap a few ulps thick with tets whose vertices are all on the surface's plane z = 51.343.
   // Their split hexes are flat and stay so; without this error the self-check refused the
   // mesh for a flat corner (scaled Jacobian 2e-15), naming neither the cause nor a remedy.
-  std::ifstream in(test::source("tests/data/touching_parts_front.off"));
-  std::string line;
-  std::getline(in, line);
-  while (in.peek() == '#') std::getline(in, line);
-  std::size_t vertices = 0, triangles = 0, edges = 0;
-  in >> vertices >> triangles >> edges;
-  std::vector<Vec3> points(vertices);
-  for (Vec3& p : points) in >> p.x() >> p.y() >> p.z();  // 17 digits: the doubles as they were
-  std::vector<std::array<int, 3>> corners(triangles);
-  for (auto& t : corners) {
-    int n = 0;
-    in >> n >> t[0] >> t[1] >> t[2];
-  }
-  ASSERT_TRUE(in) << "unreadable test surface";
-  front::PreparedSurface surface;
-  surface.mesh = triangle_surface(points, corners);
+  front::PreparedSurface surface;  // 17 digits: the doubles as they were
+  surface.mesh = io::read_surface(test::source("tests/data/touching_parts_front.off"));
   surface.feature_edge = front::sharp_edges(surface.mesh, 40);
   HexMesh mesh;
   const front::Front f = front::make_front(surface, mesh.points);

@@ -82,12 +82,10 @@ Action add_surface_command(CLI::App& app) {
       for (char f : s.feature_edge) features += f;
       fmt::print(stderr, "{}: {} triangles, {} vertices, h = {:.4g}, {} feature edges, {} components", o->output,
                  s.mesh.n_faces(), s.mesh.n_vertices(), s.size, features, s.components);
-      // What the mesh of it can reach, as plaster mesh reports it (the edges along the input's
-      // curves, which its nodes follow).
+      // What a mesh of it can reach, as plaster mesh reports it.
       const front::FeatureCurves curves(input, o->surface.feature_angle);
-      const auto sharpest = front::sharpest_features(
-          s.mesh, front::edges_along_curves(s.mesh, s.feature_edge, curves, front::kOnCurve * s.size));
-      if (const double ceiling = front::scaled_jacobian_ceiling(sharpest); ceiling < 1)
+      if (const double ceiling = front::scaled_jacobian_ceiling(front::sharpest_followed_features(s, curves));
+          ceiling < 1)
         fmt::print(stderr, "; a hex mesh following its feature curves has a minimum scaled Jacobian of at most {:.3f}",
                    ceiling);
       fmt::print(stderr, "\n");
