@@ -46,14 +46,18 @@ SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vect
   return s;
 }
 
-SharpestFeatures sharpest_followed_features(const PreparedSurface& surface, const FeatureCurves& curves) {
+SharpestFeatures sharpest_followed_features(const PreparedSurface& surface, const FeatureCurves& curves,
+                                            const std::vector<Vec3>& smoothed_near) {
   const SurfaceMesh& m = surface.mesh;
+  const double near = 0.5 * surface.size;
   std::vector<char> along = surface.feature_edge;
   for (auto e : m.edges()) {
     if (!along[e.idx()]) continue;
     const auto h = m.halfedge_handle(e, 0);
     const Vec3 mid = to_vec3(0.5 * (m.point(m.from_vertex_handle(h)) + m.point(m.to_vertex_handle(h))));
-    along[e.idx()] = curves.curve_at(mid, kOnCurve * surface.size) >= 0;
+    along[e.idx()] = curves.curve_at(mid, kOnCurve * surface.size) >= 0 &&
+                     std::none_of(smoothed_near.begin(), smoothed_near.end(),
+                                  [&](const Vec3& p) { return (p - mid).squaredNorm() <= near * near; });
   }
   return sharpest_features(m, along);
 }

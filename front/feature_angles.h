@@ -31,7 +31,11 @@ SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vect
 /// curves `curves` (their midpoint within kOnCurve h): those a mesh follows, its nodes sliding
 /// along the curves (slide_on_input) — not the curves of strips treated as smooth, nor edges the
 /// remesher laid across such a strip, though they may be as sharp.
-SharpestFeatures sharpest_followed_features(const PreparedSurface& surface, const FeatureCurves& curves);
+/// With `smoothed_near`, sharp edges whose midpoint is within h/2 of one of those points do not
+/// count either (PreparedSurface::short_curve_points: what a mesh with the short curves treated
+/// as smooth would no longer follow).
+SharpestFeatures sharpest_followed_features(const PreparedSurface& surface, const FeatureCurves& curves,
+                                            const std::vector<Vec3>& smoothed_near = {});
 
 /// The largest minimum scaled Jacobian a hex mesh whose boundary follows those features can have:
 /// sin of the sharper of the two, or 1 from 90° up. At a corner of angle α between two feature

@@ -237,6 +237,22 @@ std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
   return dropped;
 }
 
+// The midpoints of the edges drop_short_feature_curves would unmark (run on a copy of the flags).
+std::vector<Vec3> short_feature_curve_points(CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature,
+                                             double min_length) {
+  auto probe = m.add_property_map<CEdge, bool>("e:short_probe", false).first;
+  for (CEdge e : m.edges()) probe[e] = feature[e];
+  drop_short_feature_curves(m, probe, min_length);
+  std::vector<Vec3> points;
+  for (CEdge e : m.edges())
+    if (feature[e] && !probe[e]) {
+      const Point p = CGAL::midpoint(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1)));
+      points.emplace_back(p.x(), p.y(), p.z());
+    }
+  m.remove_property_map(probe);
+  return points;
+}
+
 constexpr double kCloseCurveGap = 0.3;  ///< × h: closer feature curves make slivers (atan 0.3 = 17°)
 constexpr double kStripTurn = 100 * CGAL_PI / 180;  ///< most a dropped strip's two curves turn together
 
@@ -560,20 +576,24 @@ void refine_around_slivers(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feat
 }
 
 // Remeshes m isotropically to `size` in place, keeping the sharp edges marked in `feature`
-// (marked again on the result). With `drop_short_curves`, feature curves shorter than `size`
-// are treated as smooth first, and with options.drop_close_curves those on strips narrower than
-// kCloseCurveGap·size (strip_curve_edges); with options.refine_slivers it is remeshed finer
+// (marked again on the result). With options.drop_short_curves, feature curves shorter than
+// `size` are treated as smooth first, and with options.drop_close_curves those on strips narrower
+// than kCloseCurveGap·size (strip_curve_edges); with options.refine_slivers it is remeshed finer
 // around the slivers left (refine_around_slivers). Returns how many edges and triangles each
 // concerns.
 struct Remeshed {
-  std::size_t short_curve_edges = 0;  ///< unmarked by drop_short_curves
+  std::size_t short_curve_edges = 0;    ///< unmarked by options.drop_short_curves
+  std::vector<Vec3> short_curve_points;  ///< else the midpoints of those it would unmark
   std::size_t close_curve_edges = 0;  ///< on strips narrower than kCloseCurveGap h (unmarked if asked)
   std::size_t sliver_triangles = 0;   ///< found by find_slivers at h (refined around if asked)
 };
 Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double size,
-                        const SurfaceOptions& options, bool drop_short_curves) {
+                        const SurfaceOptions& options) {
   Remeshed r;
-  r.short_curve_edges = drop_short_curves ? drop_short_feature_curves(m, feature, size) : 0;
+  if (options.drop_short_curves)
+    r.short_curve_edges = drop_short_feature_curves(m, feature, size);
+  else
+    r.short_curve_points = short_feature_curve_points(m, feature, size);
   const std::vector<CEdge> strips = strip_curve_edges(m, feature, kCloseCurveGap * size);
   r.close_curve_edges = strips.size();
   if (options.drop_close_curves)
@@ -638,7 +658,7 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
       CGAL::parameters::flip_triangle_height_threshold(0.05 * size));
   m.collect_garbage();
   PMP::detect_sharp_edges(m, options.feature_angle, feature);
-  if (drop_short_curves) drop_short_feature_curves(m, feature, size);
+  if (options.drop_short_curves) drop_short_feature_curves(m, feature, size);
   return r;
 }
 }  // namespace
@@ -682,20 +702,25 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
     // failed from h 3.4 down to 1.2). If the surface self-intersects, it is remeshed again with
     // the feature curves shorter than h treated as smooth. Not on the first try: on CAD parts
     // those are real short edges between corners, and smoothing them let the remesher cut a
-    // corner of OpenCASCADE's `shape` by 1.6× the boundary tolerance.
+    // corner of OpenCASCADE's `shape` by 1.6× the boundary tolerance (the mesher tries it where
+    // a mesh came out poor, and keeps it only as accurate).
     const CgalMesh unremeshed = m;
-    const Remeshed first = remesh_to_size(m, feature, out.size, options, false);
+    const Remeshed first = remesh_to_size(m, feature, out.size, options);
     out.close_curve_edges = first.close_curve_edges;
     out.sliver_triangles = first.sliver_triangles;
+    out.short_curve_points = first.short_curve_points;
     bool folded = PMP::does_self_intersect(m);
-    if (folded) {
+    if (folded && !options.drop_short_curves) {
       CgalMesh retry = unremeshed;
       auto retry_feature = retry.property_map<CEdge, bool>("e:feature").first;
-      if (const Remeshed remeshed = remesh_to_size(retry, retry_feature, out.size, options, true);
+      SurfaceOptions smooth_short = options;
+      smooth_short.drop_short_curves = true;
+      if (const Remeshed remeshed = remesh_to_size(retry, retry_feature, out.size, smooth_short);
           remeshed.short_curve_edges > 0 && !PMP::does_self_intersect(retry)) {
         const std::size_t smoothed = remeshed.short_curve_edges;
         out.close_curve_edges = remeshed.close_curve_edges;
         out.sliver_triangles = remeshed.sliver_triangles;
+        out.short_curve_points.clear();
         m = std::move(retry);
         feature = m.property_map<CEdge, bool>("e:feature").first;
         folded = false;

@@ -23,6 +23,9 @@ struct SurfaceOptions {
   /// triangles left with a corner under 30° not between two feature edges (PreparedSurface::
   /// sliver_triangles): narrow strips and thin walls, whose triangles at h are slivers.
   bool refine_slivers = false;
+  /// Treat as smooth the feature curves shorter than h between their ends or junctions (details
+  /// below h: a small step, boss or notch, a scan's noise; see PreparedSurface::short_curve_edges).
+  bool drop_short_curves = false;
 };
 
 /// A closed, outward-oriented, non-self-intersecting triangle surface and its sharp features.
@@ -40,6 +43,9 @@ struct PreparedSurface {
   /// Triangles of the surface remeshed at h with a corner under 30° not between two feature
   /// edges: those SurfaceOptions::refine_slivers remeshes finer around (counted before it does).
   std::size_t sliver_triangles = 0;
+  /// Midpoints of the sharp edges of the input kept in feature curves shorter than h: those
+  /// SurfaceOptions::drop_short_curves would treat as smooth (none when they were).
+  std::vector<Vec3> short_curve_points;
   std::vector<std::string> warnings;
 };
 

@@ -227,7 +227,11 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   for (char f : surface.feature_edge) base.surface_features += f;
   base.close_curve_edges = surface.close_curve_edges;
   base.sliver_triangles = surface.sliver_triangles;
+  base.short_curve_points = surface.short_curve_points;
   base.sharpest = front::sharpest_followed_features(surface, curves);
+  if (!surface.short_curve_points.empty())
+    base.ceiling_without_short_curves = front::scaled_jacobian_ceiling(
+        front::sharpest_followed_features(surface, curves, surface.short_curve_points));
   if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kPoorCeiling) {
     const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
     const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;
@@ -351,6 +355,11 @@ constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside 
 //   across its strip (by about half its width), and where strips are not the worst detail the
 //   minimum moved either way when they were always smoothed (a chamfered L-bracket 0.299 →
 //   0.245, a propeller 0.224 → 0.052);
+// - the feature curves shorter than h treated as smooth (front::PreparedSurface::
+//   short_curve_points: small steps, bosses, notches), where one is within h of the worst hex: a
+//   20 mm cube with a 1 × 1 × 0.1 boss at h 5, no layer and 0.073 → 4 layers and 0.355; gmsh's
+//   hybrid demo (a 0.15 h step at a circular edge) 0.155 → 0.277. Where none is that near, it
+//   would cost a whole meshing for nothing (OpenCASCADE's TR12J: 177 s, the same minimum);
 // - the surface remeshed finer around its slivers (front::PreparedSurface::sliver_triangles),
 //   where the first mesh has a layer: a block's 0.8 chamfers at h 3.96, 0.212 → 0.350 with 2.6×
 //   the hexes. Done always, it took 39% more time on 39 unseen parts and lowered as many minimums
@@ -372,17 +381,28 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
   const Accuracy first_accuracy = accuracy(first);
   const Accuracy bound{std::max(first_accuracy.volume, kAccuracyLimit.volume),
                        std::max(first_accuracy.distance, kAccuracyLimit.distance)};
+  const Vec3 worst = summarize_quality(first.mesh).worst_hex_centre;
+  const auto near_worst_hex = [&](const std::vector<Vec3>& points) {
+    return std::any_of(points.begin(), points.end(), [&](const Vec3& p) { return (p - worst).norm() <= first.size; });
+  };
   struct Remedy {
     bool applies;
     front::SurfaceOptions surface;
     std::string label, warning;
   };
-  front::SurfaceOptions smooth_strips = options.surface, refine_slivers = options.surface;
-  smooth_strips.drop_close_curves = refine_slivers.refine_slivers = true;
+  front::SurfaceOptions smooth_strips = options.surface, smooth_short = options.surface,
+                        refine_slivers = options.surface;
+  smooth_strips.drop_close_curves = smooth_short.drop_short_curves = refine_slivers.refine_slivers = true;
   const std::vector<Remedy> remedies{
       {!options.surface.drop_close_curves && first.close_curve_edges > 0, smooth_strips, "strips smoothed",
        fmt::format("feature curves on strips narrower than 0.3 h (chamfers, edge breaks; {} input edges) were "
                    "treated as smooth", first.close_curve_edges)},
+      {!options.surface.drop_short_curves && near_worst_hex(first.short_curve_points) &&
+           first.ceiling_without_short_curves - first_min >= kRemedyGain,
+       smooth_short,
+       "short curves smoothed",
+       fmt::format("feature curves shorter than h (details below h: small steps, bosses, notches; {} input edges) "
+                   "were treated as smooth", first.short_curve_points.size())},
       {!options.surface.refine_slivers && first.sliver_triangles > 0 && !first.hexes_per_layer.empty() &&
            front::scaled_jacobian_ceiling(first.sharpest) - first_min >= kRemedyGain,
        refine_slivers,

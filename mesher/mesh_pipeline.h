@@ -64,6 +64,10 @@ struct MeshResult {
   std::size_t surface_triangles = 0, surface_features = 0;
   std::size_t close_curve_edges = 0;    ///< front::PreparedSurface::close_curve_edges
   std::size_t sliver_triangles = 0;     ///< front::PreparedSurface::sliver_triangles
+  std::vector<Vec3> short_curve_points;  ///< front::PreparedSurface::short_curve_points
+  /// front::scaled_jacobian_ceiling of the features a mesh would follow with those short curves
+  /// treated as smooth (what that remedy can reach at most)
+  double ceiling_without_short_curves = 1;
   /// The sharpest edge and corner of the prepared surface's sharp edges along the input's feature
   /// curves, which the mesh follows: its minimum scaled Jacobian is at most
   /// front::scaled_jacobian_ceiling of them.

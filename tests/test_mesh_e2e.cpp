@@ -168,10 +168,12 @@ MeshRun run_mesh(const std::string& input, const std::string& args, const std::s
 // Meshes `input` (run_mesh) and checks that a poor first mesh's remedy was kept: its warning
 // (containing `warned`), the report's "remedies" seconds, and a valid mesh on the input whose
 // minimum scaled Jacobian is over `min_sj`.
-void expect_remedy_kept(const std::string& input, const std::string& args, const std::string& name,
-                        const std::string& warned, double min_sj) {
+// Returns the report (empty if the run failed).
+nlohmann::json expect_remedy_kept(const std::string& input, const std::string& args, const std::string& name,
+                                  const std::string& warned, double min_sj) {
   const auto [r, out, j] = run_mesh(input, args, name);
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (r.exit_code != 0) return {};
   const std::string warnings = j["warnings"].dump();
   EXPECT_NE(warnings.find(warned), std::string::npos) << warnings;
   EXPECT_TRUE(j["seconds"].contains("remedies"));
@@ -181,6 +183,7 @@ void expect_remedy_kept(const std::string& input, const std::string& args, const
   // No mesh is above what the feature curves it follows allow.
   EXPECT_LE(ind.min_sj, j["surface"]["scaled_jacobian_ceiling"].get<double>());
   expect_follows_input(ind, io::read_surface(input));
+  return j;
 }
 
 struct Model {
@@ -382,14 +385,18 @@ TEST(MeshCommand, TightCurvesWithoutLayersStayValid) {
   // With no layers the core meets the surface front, whose mid and centre nodes sit on the curved
   // input; at the cone's Ø0.6 top they would invert split hexes, so they stay on the triangles.
   // (Its default size, given: without --size the nodes left on the triangles put the boundary 1%
-  // of the diagonal off the input, and a finer size is taken.)
+  // of the diagonal off the input, and a finer size is taken.) That mesh's minimum is 0.184, and
+  // the one made again with the tip's short rim curves treated as smooth is kept, so the warning
+  // said is that one's or, should it not be kept, the first mesh's.
   const std::string cone = test::source("models/cone.stl");
   const double size = front::default_size(io::read_surface(cone));
   const fs::path out = test::scratch("cone_no_layers.vtu");
   const auto r = test::run_command(test::bin("plaster") + " mesh " + cone + fmt::format(" --layers 0 --size {:.17g} -o ", size) +
                                    out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("surface nodes left on the remeshed triangles"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.err.find("surface nodes left on the remeshed triangles") != std::string::npos ||
+              r.err.find("feature curves shorter than h") != std::string::npos)
+      << r.err;
   const Independent ind = check_file(out);
   expect_valid(ind);
 }
@@ -634,6 +641,18 @@ TEST(MeshCommand, ABlockPoorAtItsNarrowChamfersIsMeshedAgainWithItsSurfaceRefine
   // longer tests it.
   expect_remedy_kept(test::source("tests/data/block_chamfered_0.8.stl"), "--size 3.96 -q", "block_chamfered_08",
                      "remeshed finer around", 0.3);
+}
+
+TEST(MeshCommand, ACubePoorAtATinyBossIsMeshedAgainWithItsShortCurvesSmooth) {
+  // A 20 mm cube with a 1 × 1 × 0.1 boss on top, at h 5: the boss's 12 sharp edges, in curves
+  // shorter than h, stay features (the remeshed surface has a 5.7° edge along them), the first
+  // layer cannot form at the boss's foot and the all-core mesh has a minimum of 0.073; with those
+  // curves treated as smooth (the surface 0.1 off, 0.29% of the diagonal) it has layers and a
+  // minimum over 0.35.
+  const fs::path input = test::scratch("cube_with_boss.off");
+  io::write_surface(input, test::cube_with_boss(20, 1, 0.1));
+  const nlohmann::json j = expect_remedy_kept(input.string(), "--size 5 -q", "cube_with_boss", "shorter than h", 0.3);
+  EXPECT_GT(j.value("/front/layers"_json_pointer, 0), 0);
 }
 
 TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {

@@ -52,6 +52,29 @@ SurfaceMesh faceted_box(double x, double y, double z) {
   return m;
 }
 
+SurfaceMesh cube_with_boss(double side, double width, double height) {
+  const double lo = (side - width) / 2, hi = (side + width) / 2, top = side + height;
+  SurfaceMesh m;
+  std::vector<SurfaceMesh::VertexHandle> v;
+  for (int k = 0; k < 8; ++k) v.push_back(m.add_vertex({k & 1 ? side : 0, k & 2 ? side : 0, k & 4 ? side : 0}));
+  // The boss's foot (8–11) and top (12–15), counter-clockwise seen from above.
+  for (double z : {side, top})
+    for (const auto& [x, y] : std::vector<std::array<double, 2>>{{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}})
+      v.push_back(m.add_vertex({x, y, z}));
+  std::vector<std::array<int, 3>> faces{{0, 2, 3}, {0, 3, 1}, {0, 1, 5}, {0, 5, 4}, {1, 3, 7}, {1, 7, 5},
+                                        {3, 2, 6}, {3, 6, 7}, {2, 0, 4}, {2, 4, 6}, {12, 13, 14}, {12, 14, 15}};
+  const std::array<int, 4> outer{4, 5, 7, 6};  // the top face's corners, counter-clockwise from above
+  for (int k = 0; k < 4; ++k) {
+    const int o = outer[k], o_next = outer[(k + 1) % 4], foot = 8 + k, foot_next = 8 + (k + 1) % 4;
+    faces.push_back({o, o_next, foot_next});                 // the top face's annulus
+    faces.push_back({o, foot_next, foot});
+    faces.push_back({foot, foot_next, foot_next + 4});       // the boss's wall
+    faces.push_back({foot, foot_next + 4, foot + 4});
+  }
+  for (const auto& [a, b, c] : faces) m.add_face(v[a], v[b], v[c]);
+  return m;
+}
+
 SurfaceMesh chamfered_box(double x, double y, double z, double c) {
   const Eigen::Vector3d size(x, y, z);
   // At each box corner (bit k of `corner` set: the far end along axis k), the vertex on the face

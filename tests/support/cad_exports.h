@@ -26,6 +26,10 @@ SurfaceMesh faceted_box(double x, double y, double z);
 /// polygons (6 faces, 12 chamfers, 8 corner triangles), as a CAD export of a machined block.
 SurfaceMesh chamfered_box(double x, double y, double z, double c);
 
+/// A closed, outward-oriented cube [0, side]³ with a square boss `width` wide and `height` high
+/// centred on its top face: 28 triangles, the top face an annulus of 8 around the boss's foot.
+SurfaceMesh cube_with_boss(double side, double width, double height);
+
 /// The same surface with every face reversed (as some exporters write a part).
 SurfaceMesh turned_inside_out(const SurfaceMesh& surface);
 
