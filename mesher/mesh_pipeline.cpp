@@ -294,15 +294,23 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   // options.fewer_layers_below, up to two fewer layers are tried (the layers are reused; only the
   // core and the optimiser's first phases run again), each kept if its minimum is higher by 0.01
   // or reaches that bound (a layer fewer lowers the mean: 0.012 on a CAD part whose minimum rose
-  // 0.003). The first layer always stays: it is what follows the surface, and dropping it traded
-  // mean 0.057 for 0.016 of minimum on that part.
+  // 0.003). The first layer stays: it is what follows the surface, and dropping it traded mean
+  // 0.057 for 0.016 of minimum on that part — unless the mesh would fail its check (a corner
+  // still inverted or flat after the optimiser's first phases): then fewer layers are tried down
+  // to none, as a mesh without layers is better than none (a 20 mm cube with a 1 × 1 × 0.3 boss
+  // at h 3: the core inside its one layer left 19 split hexes inverted at the boss's foot, 11
+  // after untangling, where the mesh without the layer is valid, min 0.228).
   std::optional<Raised> all_layers;  // when fewer are kept: the fallback if their mesh fails its check
   const auto reaches = [&](const Raised& m) {
     return m.mesh.optimisation.min_scaled_jacobian_after >= options.fewer_layers_below;
   };
-  if (!options.shell_only && options.layers.max_layers < 0 && built > 1 && !reaches(r)) {
+  const auto fails_check = [](const Raised& m) {
+    return !(m.mesh.optimisation.min_scaled_jacobian_after >= kMinCornerScaledJacobian);
+  };
+  const std::size_t fewest = fails_check(r) ? 0 : 1;
+  if (!options.shell_only && options.layers.max_layers < 0 && built > fewest && !reaches(r)) {
     r.mesh.layer_trials.push_back({built, r.mesh.optimisation.min_scaled_jacobian_after});
-    for (std::size_t k = built - 1; k >= 1 && built - k <= 2 && !reaches(r); --k) {
+    for (std::size_t k = built; k-- > fewest && (built - k <= 2 || fails_check(r)) && !reaches(r);) {
       std::optional<Raised> fewer;
       try {
         fewer = fill_and_raise(base, front::first_layers(layers, k), on_input, curves, options, name, clock, progress,
@@ -314,11 +322,18 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
       }
       r.mesh.layer_trials.push_back({k, fewer->mesh.optimisation.min_scaled_jacobian_after});
       const double gain = fewer->mesh.optimisation.min_scaled_jacobian_after - r.mesh.optimisation.min_scaled_jacobian_after;
-      if (!(gain >= 0.01 || (gain > 0 && reaches(*fewer)))) break;
+      if (!(gain >= 0.01 || (gain > 0 && reaches(*fewer)))) {
+        if (fails_check(r)) continue;
+        break;
+      }
       fewer->mesh.layer_trials = r.mesh.layer_trials;
       if (!all_layers) all_layers = std::move(r);
       r = std::move(*fewer);
     }
+    if (r.mesh.hexes_per_layer.empty())
+      r.mesh.warnings.push_back(fmt::format("{}: no hex layer kept, every hex is a split tetrahedron: with {} layer{} "
+                                            "the optimiser left a corner inverted or flat (scaled Jacobian {:.3g})",
+                                            name, built, built == 1 ? "" : "s", r.mesh.layer_trials.front().second));
   }
   try {
     descend_and_check(r, input, options, name, clock, progress);

@@ -96,11 +96,14 @@ double volume_error(const MeshResult& r);
 /// four times, with a warning saying which size was used. With the layer count automatic and the
 /// mesh's minimum scaled Jacobian below options.fewer_layers_below, the mesh is also made with
 /// one and two layers fewer, not fewer than one (thin cores between close fronts), keeping one
-/// whose minimum is 0.01 higher or reaches that bound. A mesh whose minimum is under 0.25 (the
-/// size kept, once) is made again with each remedy its surface allows — the curves of strips
-/// narrower than 0.3 h between feature curves (chamfers, edge breaks) treated as smooth, the
-/// surface remeshed finer around its slivers, unless the mesh is within 0.05 of what the feature
-/// curves allow (MeshResult::sharpest) — and the best kept if its minimum is 0.05 higher, it is
+/// whose minimum is 0.01 higher or reaches that bound — and down to none where the mesh would
+/// fail its check (a corner still inverted or flat after the optimiser's first phases). A mesh
+/// whose minimum is under 0.25 (the size kept, once) is made again with each remedy its surface
+/// allows — the curves of strips narrower than 0.3 h between feature curves (chamfers, edge
+/// breaks) treated as smooth, the feature curves shorter than h treated as smooth where one is
+/// within h of the worst hex and the curves left allow 0.05 more, the surface remeshed finer
+/// around its slivers unless the mesh is within 0.05 of what the feature curves allow
+/// (MeshResult::sharpest) — and the best kept if its minimum is 0.05 higher, it is
 /// no less accurate and has at most 4× the hexes (with a warning). A surface whose features allow
 /// less than 0.3 gets a warning naming the sharpest.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that

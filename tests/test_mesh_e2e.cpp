@@ -655,6 +655,25 @@ TEST(MeshCommand, ACubePoorAtATinyBossIsMeshedAgainWithItsShortCurvesSmooth) {
   EXPECT_GT(j.value("/front/layers"_json_pointer, 0), 0);
 }
 
+TEST(MeshCommand, AMeshThatWouldFailItsCheckWithItsLayersIsMadeWithoutThem) {
+  // tests/data/cube_with_boss_0.3.off: a 20 mm cube with a 1 × 1 × 0.3 boss on top (28
+  // triangles), at h 3. The core inside the one layer the front adds leaves split hexes inverted
+  // at the boss's foot (19; 11 after untangling): that was a failed self-check, exit 1. Now the
+  // mesh is made again without the layer, and that one is valid (min 0.220). Which split hexes
+  // invert depends on the last bits of the arithmetic (this build's -march=native); where none
+  // does, the layer stays and there is nothing to say.
+  const std::string input = test::source("tests/data/cube_with_boss_0.3.off");
+  const auto [r, out, j] = run_mesh(input, "--size 3 -q", "cube_with_tall_boss");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  expect_follows_input(ind, io::read_surface(input));
+  if (j["front"]["layers"].get<int>() == 0 && j["front"].contains("layer_trials")) {
+    EXPECT_NE(j["warnings"].dump().find("no hex layer kept"), std::string::npos) << j["warnings"].dump();
+    EXPECT_LT(j["front"]["layer_trials"][0]["min_scaled_jacobian"].get<double>(), 0.01);
+  }
+}
+
 TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
   // Every face of the cube reversed: flipped and meshed at the default size, the volume compared
   // with the oriented part's (it was compared with the input's negative one: "-200% off", and
