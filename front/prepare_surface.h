@@ -24,7 +24,7 @@ struct SurfaceOptions {
   /// sliver_triangles): narrow strips and thin walls, whose triangles at h are slivers.
   bool refine_slivers = false;
   /// Treat as smooth the feature curves shorter than h between their ends or junctions (details
-  /// below h: a small step, boss or notch, a scan's noise; see PreparedSurface::short_curve_edges).
+  /// below h: a small step, boss or notch, a scan's noise; see PreparedSurface::short_curve_points).
   bool drop_short_curves = false;
 };
 

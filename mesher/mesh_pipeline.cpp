@@ -299,7 +299,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   // still inverted or flat after the optimiser's first phases): then fewer layers are tried down
   // to none, as a mesh without layers is better than none (a 20 mm cube with a 1 × 1 × 0.3 boss
   // at h 3: the core inside its one layer left 19 split hexes inverted at the boss's foot, 11
-  // after untangling, where the mesh without the layer is valid, min 0.228).
+  // after untangling, where the mesh without the layer is valid, min 0.220).
   std::optional<Raised> all_layers;  // when fewer are kept: the fallback if their mesh fails its check
   const auto reaches = [&](const Raised& m) {
     return m.mesh.optimisation.min_scaled_jacobian_after >= options.fewer_layers_below;
