@@ -582,18 +582,15 @@ void refine_around_slivers(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feat
 // around the slivers left (refine_around_slivers). Returns how many edges and triangles each
 // concerns.
 struct Remeshed {
-  std::size_t short_curve_edges = 0;    ///< unmarked by options.drop_short_curves
-  std::vector<Vec3> short_curve_points;  ///< else the midpoints of those it would unmark
+  std::vector<Vec3> short_curve_points;  ///< edges in curves shorter than `size` (unmarked if asked)
   std::size_t close_curve_edges = 0;  ///< on strips narrower than kCloseCurveGap h (unmarked if asked)
   std::size_t sliver_triangles = 0;   ///< found by find_slivers at h (refined around if asked)
 };
 Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double size,
                         const SurfaceOptions& options) {
   Remeshed r;
-  if (options.drop_short_curves)
-    r.short_curve_edges = drop_short_feature_curves(m, feature, size);
-  else
-    r.short_curve_points = short_feature_curve_points(m, feature, size);
+  r.short_curve_points = short_feature_curve_points(m, feature, size);
+  if (options.drop_short_curves) drop_short_feature_curves(m, feature, size);
   const std::vector<CEdge> strips = strip_curve_edges(m, feature, kCloseCurveGap * size);
   r.close_curve_edges = strips.size();
   if (options.drop_close_curves)
@@ -708,7 +705,7 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
     const Remeshed first = remesh_to_size(m, feature, out.size, options);
     out.close_curve_edges = first.close_curve_edges;
     out.sliver_triangles = first.sliver_triangles;
-    out.short_curve_points = first.short_curve_points;
+    if (!options.drop_short_curves) out.short_curve_points = first.short_curve_points;
     bool folded = PMP::does_self_intersect(m);
     if (folded && !options.drop_short_curves) {
       CgalMesh retry = unremeshed;
@@ -716,8 +713,8 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
       SurfaceOptions smooth_short = options;
       smooth_short.drop_short_curves = true;
       if (const Remeshed remeshed = remesh_to_size(retry, retry_feature, out.size, smooth_short);
-          remeshed.short_curve_edges > 0 && !PMP::does_self_intersect(retry)) {
-        const std::size_t smoothed = remeshed.short_curve_edges;
+          !remeshed.short_curve_points.empty() && !PMP::does_self_intersect(retry)) {
+        const std::size_t smoothed = remeshed.short_curve_points.size();
         out.close_curve_edges = remeshed.close_curve_edges;
         out.sliver_triangles = remeshed.sliver_triangles;
         out.short_curve_points.clear();
