@@ -383,7 +383,15 @@ constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside 
 //   poor hexes are the core's, which fills the part (a chair's feet, a wedge's edge), and it
 //   raised none of those. It keeps the feature curves, so not where the mesh is already within
 //   kRemedyGain of what they allow (front::scaled_jacobian_ceiling): a hybrid demo's 10.8° corner
-//   between two curves allows 0.188; its mesh has 0.155, and the trial's, with 1.5× the hexes, too.
+//   between two curves allows 0.188; its mesh has 0.155, and the trial's, with 1.5× the hexes, too;
+// - last, where the layers were automatic and the best mesh so far has layers and is still poor:
+//   that mesh again without any layer. The poor hexes are then often the first layer's own, where
+//   one offset node per surface node cannot follow the surface: at an acute edge (a 40 × 20 blade
+//   with a 25° knife edge, h 2: 0.125, without the layer 0.244), at concave junctions of curved
+//   faces (a torus ring with a Ø5 bar 0.192 → 0.301, a screw's thread 0.228 → 0.350). It costs
+//   mean quality (0.03–0.07 on those, 0.095 on the blade at h 3, 0.143 → 0.279), which is
+//   why the fewer-layers trial keeps the first layer and why this waits for a poor minimum: a
+//   filleted block at 0.283 would have traded 0.11 of mean for 0.065 of minimum.
 // Each costs one more meshing where it runs; they run once, on the size a default-size run keeps.
 constexpr double kPoorMinimum = 0.25, kRemedyGain = 0.05, kRemedyHexes = 4;
 MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const front::SurfaceProjector& on_input,
@@ -425,17 +433,16 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
        fmt::format("the surface was remeshed finer around its {} triangles with corners under 30° (strips or walls "
                    "narrower than h)", first.sliver_triangles)}};
   std::optional<MeshResult> best;
+  MeshOptions best_options = options;  // what made `best` (or `first`)
   std::string warning;
-  for (const Remedy& remedy : remedies) {
-    if (!remedy.applies) continue;
-    MeshOptions trial = options;
-    trial.surface = remedy.surface;
+  const auto try_remedy = [&](const MeshOptions& trial_options, const std::string& label, const std::string& why) {
+    MeshOptions trial = trial_options;
     trial.max_hexes = std::min(options.max_hexes, static_cast<std::size_t>(kRemedyHexes * first.mesh.hexes.size()));
     std::optional<MeshResult> second;
     try {
       second = mesh_at_size(input, on_input, curves, trial, first.size, name,
                             progress ? Progress([&](const std::string& stage, double f) {
-                              progress(fmt::format("{:<8} ({})", stage, remedy.label), f);
+                              progress(fmt::format("{:<8} ({})", stage, label), f);
                             })
                                      : Progress(),
                             bound);
@@ -445,9 +452,26 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
     const double best_min = (best ? *best : first).optimisation.min_scaled_jacobian_after;
     if (!second || !(second->optimisation.min_scaled_jacobian_after - best_min >= kRemedyGain) ||
         !within(accuracy(*second), bound))
-      continue;
+      return;
     best = std::move(second);
-    warning = remedy.warning;
+    best_options = trial_options;
+    warning = why;
+  };
+  for (const Remedy& remedy : remedies) {
+    if (!remedy.applies) continue;
+    MeshOptions trial = options;
+    trial.surface = remedy.surface;
+    try_remedy(trial, remedy.label, remedy.warning);
+  }
+  // Last, on the best surface so far, the mesh without layers (see remedy_poor_minimum's comment).
+  const MeshResult& so_far = best ? *best : first;
+  if (options.layers.max_layers < 0 && !so_far.hexes_per_layer.empty() &&
+      so_far.optimisation.min_scaled_jacobian_after < kPoorMinimum) {
+    MeshOptions trial = best_options;
+    trial.layers.max_layers = 0;
+    const std::string before = warning;
+    try_remedy(trial, "no layers", "no hex layer was kept (every hex is a split tetrahedron)");
+    if (warning != before && !before.empty()) warning = before + ", and " + warning;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!best) {

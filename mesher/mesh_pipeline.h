@@ -103,7 +103,8 @@ double volume_error(const MeshResult& r);
 /// breaks) treated as smooth, the feature curves shorter than h treated as smooth where one is
 /// within h of the worst hex and the curves left allow 0.05 more, the surface remeshed finer
 /// around its slivers unless the mesh is within 0.05 of what the feature curves allow
-/// (MeshResult::sharpest) — and the best kept if its minimum is 0.05 higher, it is
+/// (MeshResult::sharpest), and last, with the layers automatic and the best so far still under
+/// 0.25, that one without layers — and the best kept if its minimum is 0.05 higher, it is
 /// no less accurate and has at most 4× the hexes (with a warning). A surface whose features allow
 /// less than 0.3 gets a warning naming the sharpest.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that

@@ -655,6 +655,17 @@ TEST(MeshCommand, ACubePoorAtATinyBossIsMeshedAgainWithItsShortCurvesSmooth) {
   EXPECT_GT(j.value("/front/layers"_json_pointer, 0), 0);
 }
 
+TEST(MeshCommand, AKnifeEdgeWhoseFirstLayerIsPoorIsMeshedWithoutLayers) {
+  // A 40 × 4 bar with a 25° knife edge 9 long, extruded 20, as a CAD export (long triangles), at
+  // h 3. At the knife edge the first layer's hexes end at 0.14 (one offset node per surface node
+  // cannot follow a 25° edge); without the layer the core reaches 0.28 there (a hex at a 25°
+  // edge cannot exceed sin 25° = 0.42).
+  const fs::path input = test::scratch("knife_edge.off");
+  io::write_surface(input, test::extruded_polygon({{0, 0}, {40, 0}, {40, 4}, {0, 4}, {-9, 2}}, 20));
+  const nlohmann::json j = expect_remedy_kept(input.string(), "--size 3 -q", "knife_edge", "no hex layer was kept", 0.2);
+  EXPECT_EQ(j.value("/front/layers"_json_pointer, -1), 0);
+}
+
 TEST(MeshCommand, AMeshThatWouldFailItsCheckWithItsLayersIsMadeWithoutThem) {
   // tests/data/cube_with_boss_0.3.off: a 20 mm cube with a 1 × 1 × 0.3 boss on top (28
   // triangles), at h 3. The core inside the one layer the front adds leaves split hexes inverted
