@@ -4,7 +4,8 @@
 # and its sample CAD files (BREP, STEP, IGES: chairs, cookers, nuts, screws, a crank arm…,
 # tessellated by gmsh the same way), small machined parts drawn for it in cad_parts/ (brackets,
 # blocks and a disc with holes, chamfers and fillets from 0.3 to 3; a gear blank, a pipe tee, an
-# open box, a hex nut, a stepped shaft, a ring with a post, bosses — tessellated the same way),
+# open box, a hex nut, a stepped shaft, a ring with a post, bosses; a knife blade, a pointed rod,
+# a heat sink, a cup, a connecting rod, a dome shell, a plate with pin holes… — tessellated the same way),
 # and scan-like organic solids (organic_parts.py: dense
 # marching-cubes surfaces of noisy smooth shapes, one of genus 2). Prints one line per part: exit code, then hexes, layers,
 # min scaled Jacobian and the most its sharpest feature allows (the report's ceiling), mean scaled
