@@ -22,6 +22,10 @@ namespace {
 // gets a warning saying which feature and where: the user's mesh will be poor there by geometry.
 constexpr double kPoorCeiling = 0.3;
 
+// The least gain of minimum scaled Jacobian that pays for the mean a remedy or two layers fewer
+// cost (remedy_poor_minimum, mesh_at_size).
+constexpr double kRemedyGain = 0.05;
+
 // The boundary quads of a hex mesh as a triangle surface (each quad split along a diagonal).
 SurfaceMesh boundary_surface(const HexMesh& mesh) {
   std::vector<std::array<int, 3>> triangles;
@@ -322,10 +326,12 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
       }
       r.mesh.layer_trials.push_back({k, fewer->mesh.optimisation.min_scaled_jacobian_after});
       const double gain = fewer->mesh.optimisation.min_scaled_jacobian_after - r.mesh.optimisation.min_scaled_jacobian_after;
-      if (!(gain >= 0.01 || (gain > 0 && reaches(*fewer)))) {
-        if (fails_check(r)) continue;
-        break;
-      }
+      // Past a count that was not kept, two layers fewer than the mesh kept so far: that costs
+      // more mean, so it needs more gain (kRemedyGain; a block filleted 2.1 h all round: 8
+      // layers 0.233, 7 0.203, 6 0.312 — final minimum 0.283 → 0.344, mean 0.694 → 0.688; gmsh's
+      // transfinite demo 3 layers 0.285, 2 0.289, 1 0.296 would have lost 0.021 of mean for 0.001).
+      const bool skips = r.mesh.hexes_per_layer.size() - k >= 2 && !fails_check(r);
+      if (!(skips ? gain >= kRemedyGain : gain >= 0.01 || (gain > 0 && reaches(*fewer)))) continue;
       fewer->mesh.layer_trials = r.mesh.layer_trials;
       if (!all_layers) all_layers = std::move(r);
       r = std::move(*fewer);
@@ -393,7 +399,7 @@ constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside 
 //   why the fewer-layers trial keeps the first layer and why this waits for a poor minimum: a
 //   filleted block at 0.283 would have traded 0.11 of mean for 0.065 of minimum.
 // Each costs one more meshing where it runs; they run once, on the size a default-size run keeps.
-constexpr double kPoorMinimum = 0.25, kRemedyGain = 0.05, kRemedyHexes = 4;
+constexpr double kPoorMinimum = 0.25, kRemedyHexes = 4;
 MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const front::SurfaceProjector& on_input,
                                const front::FeatureCurves& curves, const MeshOptions& options,
                                const std::string& name, const Progress& progress) {

@@ -453,6 +453,34 @@ TEST(MeshCommand, WhereTheFrontsLeaveAThinCoreFewerLayersAreKept) {
   EXPECT_LT(chosen_min, ind.min_sj - 0.02) << min_reached;
 }
 
+TEST(MeshCommand, TwoLayersFewerAreKeptPastOneThatDidNotHelpWhenTheyGainMore) {
+  // tests/data/filleted_block.stl (gmsh's tessellation of cad_parts/filleted_block.geo: a 30 ×
+  // 20 × 10 block, every edge filleted 2) at h 0.9559, the size its default retries end at: 8
+  // layers, deeper than the fillets, fold at their axes (0.233 after the optimiser's first
+  // phases), 7 do worse (0.203), 6 much better (0.312; the final mesh 0.344, where 8 ended at
+  // 0.283). At h 0.956 the trials already went 8, 7, 6 one by one: which counts help moves with
+  // the last digits of h, so the kept count is checked against the rule applied to the trials
+  // the report lists: one layer fewer than the mesh kept so far needs 0.01 more (or to reach
+  // 0.3), two fewer 0.05.
+  const std::string input = test::source("tests/data/filleted_block.stl");
+  const auto [r, out, j] = run_mesh(input, "--size 0.9559 -q", "filleted_block");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json& trials = j["front"]["layer_trials"];
+  ASSERT_GE(trials.size(), 2u) << j["front"];
+  int kept = trials[0]["layers"].get<int>();
+  double kept_min = trials[0]["min_scaled_jacobian"].get<double>();
+  for (std::size_t t = 1; t < trials.size(); ++t) {
+    const int layers = trials[t]["layers"].get<int>();
+    const double min = trials[t]["min_scaled_jacobian"].get<double>(), gain = min - kept_min;
+    if (kept - layers >= 2 ? gain >= 0.05 : gain >= 0.01 || (gain > 0 && min >= 0.3)) kept = layers, kept_min = min;
+  }
+  EXPECT_EQ(j["front"]["layers"].get<int>(), kept) << trials;
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_GT(ind.min_sj, 0.3) << trials;
+  expect_follows_input(ind, io::read_surface(input));
+}
+
 TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
   // The optimiser slides feature nodes along the input's feature curves: on the L-bracket's
   // straight edges every boundary node near one (within 0.05 h) must still lie on it.
