@@ -441,8 +441,7 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
   std::optional<MeshResult> best;
   MeshOptions best_options = options;  // what made `best` (or `first`)
   std::string warning;
-  const auto try_remedy = [&](const MeshOptions& trial_options, const std::string& label, const std::string& why) {
-    MeshOptions trial = trial_options;
+  const auto try_remedy = [&](MeshOptions trial, const std::string& label, const std::string& why) {
     trial.max_hexes = std::min(options.max_hexes, static_cast<std::size_t>(kRemedyHexes * first.mesh.hexes.size()));
     std::optional<MeshResult> second;
     try {
@@ -460,7 +459,7 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
         !within(accuracy(*second), bound))
       return;
     best = std::move(second);
-    best_options = trial_options;
+    best_options = trial;
     warning = why;
   };
   for (const Remedy& remedy : remedies) {
@@ -469,15 +468,14 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
     trial.surface = remedy.surface;
     try_remedy(trial, remedy.label, remedy.warning);
   }
-  // Last, on the best surface so far, the mesh without layers (see remedy_poor_minimum's comment).
+  // Last, on the best surface so far, the mesh without layers (the last item above).
   const MeshResult& so_far = best ? *best : first;
   if (options.layers.max_layers < 0 && !so_far.hexes_per_layer.empty() &&
       so_far.optimisation.min_scaled_jacobian_after < kPoorMinimum) {
     MeshOptions trial = best_options;
     trial.layers.max_layers = 0;
-    const std::string before = warning;
-    try_remedy(trial, "no layers", "no hex layer was kept (every hex is a split tetrahedron)");
-    if (warning != before && !before.empty()) warning = before + ", and " + warning;
+    const std::string why = "no hex layer was kept (every hex is a split tetrahedron)";
+    try_remedy(trial, "no layers", warning.empty() ? why : warning + ", and " + why);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!best) {
