@@ -237,9 +237,10 @@ std::size_t drop_short_feature_curves(const CgalMesh& m, CgalMesh::Property_map<
   return dropped;
 }
 
-// The midpoints of the edges drop_short_feature_curves would unmark (run on a copy of the flags).
-std::vector<Vec3> short_feature_curve_points(CgalMesh& m, const CgalMesh::Property_map<CEdge, bool>& feature,
-                                             double min_length) {
+// The midpoints of the edges drop_short_feature_curves unmarks (run on a copy of the flags),
+// and with `unmark` those edges unmarked in `feature` too.
+std::vector<Vec3> short_feature_curve_points(CgalMesh& m, CgalMesh::Property_map<CEdge, bool>& feature,
+                                             double min_length, bool unmark) {
   auto probe = m.add_property_map<CEdge, bool>("e:short_probe", false).first;
   for (CEdge e : m.edges()) probe[e] = feature[e];
   drop_short_feature_curves(m, probe, min_length);
@@ -248,6 +249,7 @@ std::vector<Vec3> short_feature_curve_points(CgalMesh& m, const CgalMesh::Proper
     if (feature[e] && !probe[e]) {
       const Point p = CGAL::midpoint(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1)));
       points.emplace_back(p.x(), p.y(), p.z());
+      if (unmark) feature[e] = false;
     }
   m.remove_property_map(probe);
   return points;
@@ -589,8 +591,7 @@ struct Remeshed {
 Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature, double size,
                         const SurfaceOptions& options) {
   Remeshed r;
-  r.short_curve_points = short_feature_curve_points(m, feature, size);
-  if (options.drop_short_curves) drop_short_feature_curves(m, feature, size);
+  r.short_curve_points = short_feature_curve_points(m, feature, size, options.drop_short_curves);
   const std::vector<CEdge> strips = strip_curve_edges(m, feature, kCloseCurveGap * size);
   r.close_curve_edges = strips.size();
   if (options.drop_close_curves)

@@ -97,8 +97,8 @@ double volume_error(const MeshResult& r);
 /// mesh's minimum scaled Jacobian below options.fewer_layers_below, the mesh is also made with
 /// one and two layers fewer, not fewer than one (thin cores between close fronts), keeping one
 /// whose minimum is 0.01 higher or reaches that bound (two fewer than the mesh kept so far: 0.05
-/// higher) — and down to none where the mesh would
-/// fail its check (a corner still inverted or flat after the optimiser's first phases). A mesh
+/// higher) — and down to none where the mesh would fail its check (a corner still inverted or
+/// flat after the optimiser's first phases). A mesh
 /// whose minimum is under 0.25 (the size kept, once) is made again with each remedy its surface
 /// allows — the curves of strips narrower than 0.3 h between feature curves (chamfers, edge
 /// breaks) treated as smooth, the feature curves shorter than h treated as smooth where one is
