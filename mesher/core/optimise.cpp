@@ -7,7 +7,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#ifdef __AVX__
+#include <immintrin.h>
+#endif
 
 namespace plaster {
 
@@ -34,52 +38,149 @@ const std::array<std::array<MovingCorner, 4>, 8> kMovingCorners = [] {
 }();
 }  // namespace
 
-NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient,
-                         double reject_below, double untangled_volume) {
-  NodeQuality q;
-  const auto rejected = [&q] {
-    q.kappa = q.kappa2 = q.max_kappa = std::numeric_limits<double>::infinity();
-    return q;
-  };
-  if (gradient) gradient->setZero();
+namespace {
+// Four corners side by side, one per SIMD lane (a GCC/Clang vector, as in merge/lanes.h), so that
+// the corners moving with a node are scored four at a time: slot 0 is the corner, slots 1–3 its
+// edge neighbours (kHexCornerNeighbours order), and the node sits in slot column + 1 of each lane.
+using Lanes = double __attribute__((vector_size(32)));
+using LaneMask = std::int64_t __attribute__((vector_size(32)));  // a comparison's lanes: −1 true, 0 false
+using Lanes3 = std::array<Lanes, 3>;
+struct FourCorners {
+  std::array<Lanes3, 4> points;  // [slot][coordinate]
+  LaneMask column;  // −1: the node is the corner; j: it is edge neighbour j; −2: an unused lane
+  LaneMask used;    // true for a corner, false for an unused lane (a unit cube corner)
+};
+// The corners whose Jacobian moves with a node, copied out of the mesh once per node: its trial
+// positions are then scored without reading the mesh's hexes and points again.
+using NodeStar = std::vector<FourCorners>;
+
+Lanes broadcast(double v) { return Lanes{} + v; }
+Lanes select(LaneMask m, Lanes yes, Lanes no) { return m ? yes : no; }
+Lanes lane_sqrt(Lanes v) {
+#ifdef __AVX__
+  return _mm256_sqrt_pd(v);
+#else
+  for (int k = 0; k < 4; ++k) v[k] = std::sqrt(v[k]);
+  return v;
+#endif
+}
+bool any(LaneMask m) { return (m[0] | m[1] | m[2] | m[3]) != 0; }
+Lanes3 cross(const Lanes3& u, const Lanes3& w) {
+  return {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+}
+Lanes dot(const Lanes3& u, const Lanes3& w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; }
+
+// Fills `star` (reusing its storage) with the moving corners of v in each of `hexes`.
+void gather_node_star(const HexMesh& mesh, const std::vector<int>& hexes, int v, NodeStar& star) {
+  star.clear();
+  int lane = 4;
   for (int c : hexes) {
     const Hex& h = mesh.hexes[c];
     const int local = static_cast<int>(std::find(h.begin(), h.end(), v) - h.begin());
     for (const MovingCorner& m : kMovingCorners[local]) {
-      const auto& nb = kHexCornerNeighbours[m.corner];
-      const Vec3& o = mesh.points[h[m.corner]];
-      const Vec3 a = mesh.points[h[nb[0]]] - o, b = mesh.points[h[nb[1]]] - o, d = mesh.points[h[nb[2]]] - o;
-      const Vec3 bd = b.cross(d), da = d.cross(a), ab = a.cross(b);  // rows of adj A
-      const double det = a.dot(bd);
-      if (untangled_volume > 0 && det < untangled_volume)
-        q.shortfall += (untangled_volume - det) * (untangled_volume - det);
-      const double la = a.squaredNorm(), lb = b.squaredNorm(), ld = d.squaredNorm();
-      const double lengths = std::sqrt(la * lb * ld);
-      const double sj = lengths > 0 ? std::clamp(det / lengths, -1.0, 1.0) : 0.0;
-      q.min_sj = std::min(q.min_sj, sj);
-      if (sj < reject_below) return rejected();
-      if (!(det > 0)) {  // inverted: no finite κ, but the scan goes on for the true minimum (untangling)
-        q.kappa = q.kappa2 = q.max_kappa = std::numeric_limits<double>::infinity();
-        continue;
+      if (lane == 4) {
+        FourCorners& f = star.emplace_back();
+        for (int s = 0; s < 4; ++s)
+          for (int k = 0; k < 3; ++k) f.points[s][k] = broadcast(s == k + 1 ? 1.0 : 0.0);
+        f.column = LaneMask{} - 2;
+        f.used = LaneMask{};
+        lane = 0;
       }
-      const double a2 = la + lb + ld, i2 = (bd.squaredNorm() + da.squaredNorm() + ab.squaredNorm()) / (det * det);
-      const double kappa = std::sqrt(a2 * i2);
-      q.kappa += kappa;
-      q.kappa2 += a2 * i2;
-      q.max_kappa = std::max(q.max_kappa, kappa);
-      if (!gradient) continue;
-      // Only one column of ∂κ²/∂A is needed (the own corner: minus their sum), so A⁻ᵀA⁻¹A⁻ᵀ is
-      // applied to a vector: A⁻¹ has rows bd, da, ab over det, A⁻ᵀ those as columns.
-      const Vec3 row = m.column == 0 ? bd : m.column == 1 ? da : m.column == 2 ? ab : Vec3(bd + da + ab);
-      const Vec3 column = m.column == 0 ? a : m.column == 1 ? b : m.column == 2 ? d : Vec3(a + b + d);
-      const Vec3 y(bd.dot(row), da.dot(row), ab.dot(row));
-      const Vec3 z = (y(0) * bd + y(1) * da + y(2) * ab) / (det * det * det);
-      const Vec3 dA = 2.0 * i2 * column - 2.0 * a2 * z;
-      if (m.column >= 0) *gradient += dA;
-      else *gradient -= dA;
+      FourCorners& f = star.back();
+      const auto& nb = kHexCornerNeighbours[m.corner];
+      const std::array<int, 4> slots = {h[m.corner], h[nb[0]], h[nb[1]], h[nb[2]]};
+      for (int s = 0; s < 4; ++s)
+        for (int k = 0; k < 3; ++k) f.points[s][k][lane] = mesh.points[slots[s]][k];
+      f.column[lane] = m.column;
+      f.used[lane] = -1;
+      ++lane;
     }
   }
+}
+
+// node_quality of the star's node at position p (see optimise.h).
+NodeQuality star_quality(const NodeStar& star, const Vec3& p, Vec3* gradient = nullptr,
+                         double reject_below = -std::numeric_limits<double>::infinity(),
+                         double untangled_volume = 0) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  const Lanes zero{}, infinity = broadcast(kInfinity);
+  Lanes min_sj = infinity, kappa{}, kappa2{}, max_kappa{}, shortfall{};
+  Lanes3 g{};
+  LaneMask inverted{};
+  const Lanes3 at = {broadcast(p[0]), broadcast(p[1]), broadcast(p[2])};
+  for (const FourCorners& f : star) {
+    std::array<Lanes3, 4> x;  // the node's slot holds p
+    for (int s = 0; s < 4; ++s)
+      for (int k = 0; k < 3; ++k) x[s][k] = select(f.column == s - 1, at[k], f.points[s][k]);
+    Lanes3 a, b, d;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = x[1][k] - x[0][k];
+      b[k] = x[2][k] - x[0][k];
+      d[k] = x[3][k] - x[0][k];
+    }
+    const Lanes3 bd = cross(b, d), da = cross(d, a), ab = cross(a, b);  // rows of adj A
+    const Lanes det = dot(a, bd);
+    if (untangled_volume > 0) {
+      const Lanes short_by = untangled_volume - det;
+      shortfall += select(f.used & (short_by > 0), short_by * short_by, zero);
+    }
+    const Lanes la = dot(a, a), lb = dot(b, b), ld = dot(d, d);
+    const Lanes lengths = lane_sqrt(la * lb * ld);
+    Lanes sj = select(lengths > 0, det / lengths, zero);
+    sj = select(sj < -1, broadcast(-1), select(sj > 1, broadcast(1), sj));
+    sj = select(f.used, sj, infinity);
+    min_sj = select(sj < min_sj, sj, min_sj);
+    if (any(min_sj < reject_below)) {
+      double lowest = kInfinity;
+      for (int k = 0; k < 4; ++k) lowest = std::min(lowest, min_sj[k]);
+      return {lowest, kInfinity, kInfinity, kInfinity, 0};
+    }
+    // Inverted: no finite κ, but the scan goes on for the true minimum (untangling).
+    const LaneMask valid = f.used & (det > 0);
+    inverted |= f.used & ~valid;
+    const Lanes a2 = la + lb + ld, i2 = (dot(bd, bd) + dot(da, da) + dot(ab, ab)) / (det * det);
+    const Lanes k2 = select(valid, a2 * i2, zero), k = lane_sqrt(k2);
+    kappa += k;
+    kappa2 += k2;
+    max_kappa = select(k > max_kappa, k, max_kappa);
+    if (!gradient) continue;
+    // Only one column of ∂κ²/∂A is needed (the own corner: minus their sum), so A⁻ᵀA⁻¹A⁻ᵀ is
+    // applied to a vector: A⁻¹ has rows bd, da, ab over det, A⁻ᵀ those as columns.
+    const LaneMask own = f.column == -1, in0 = (f.column == 0) | own, in1 = (f.column == 1) | own,
+                   in2 = (f.column == 2) | own;
+    Lanes3 row, edge;
+    for (int c = 0; c < 3; ++c) {
+      row[c] = select(in0, bd[c], zero) + select(in1, da[c], zero) + select(in2, ab[c], zero);
+      edge[c] = select(in0, a[c], zero) + select(in1, b[c], zero) + select(in2, d[c], zero);
+    }
+    const Lanes y0 = dot(bd, row), y1 = dot(da, row), y2 = dot(ab, row), det3 = det * det * det;
+    for (int c = 0; c < 3; ++c) {
+      const Lanes z = (y0 * bd[c] + y1 * da[c] + y2 * ab[c]) / det3;
+      const Lanes dA = 2.0 * i2 * edge[c] - 2.0 * a2 * z;
+      g[c] += select(valid, select(own, -dA, dA), zero);
+    }
+  }
+  NodeQuality q;
+  q.min_sj = std::min({min_sj[0], min_sj[1], min_sj[2], min_sj[3]});
+  q.shortfall = shortfall[0] + shortfall[1] + shortfall[2] + shortfall[3];
+  if (any(inverted)) {
+    q.kappa = q.kappa2 = q.max_kappa = kInfinity;
+  } else {
+    q.kappa = kappa[0] + kappa[1] + kappa[2] + kappa[3];
+    q.kappa2 = kappa2[0] + kappa2[1] + kappa2[2] + kappa2[3];
+    q.max_kappa = std::max({max_kappa[0], max_kappa[1], max_kappa[2], max_kappa[3]});
+  }
+  if (gradient)
+    for (int c = 0; c < 3; ++c) (*gradient)[c] = g[c][0] + g[c][1] + g[c][2] + g[c][3];
   return q;
+}
+}  // namespace
+
+NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient,
+                         double reject_below, double untangled_volume) {
+  NodeStar star;
+  gather_node_star(mesh, hexes, v, star);
+  return star_quality(star, mesh.points[v], gradient, reject_below, untangled_volume);
 }
 
 OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const OptimiseOptions& options,
@@ -153,10 +254,16 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
       std::size_t moved = 0;
       for (const std::vector<int>& nodes : by_colour) {
         const auto count = static_cast<std::ptrdiff_t>(nodes.size());
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : moved) if (count >= 1024)
-        for (std::ptrdiff_t i = 0; i < count; ++i) {
-          const int v = nodes[i];
-          if (active[v] && try_move(v)) moved_now[v] = 1, ++moved;
+#pragma omp parallel reduction(+ : moved) if (count >= 1024)
+        {
+          NodeStar star;  // one per thread, its storage reused from node to node
+#pragma omp for schedule(dynamic, 256)
+          for (std::ptrdiff_t i = 0; i < count; ++i) {
+            const int v = nodes[i];
+            if (!active[v]) continue;
+            gather_node_star(mesh, hexes_of[v], v, star);  // only v moves while it is tried
+            if (try_move(v, star)) moved_now[v] = 1, ++moved;
+          }
         }
       }
       for (std::size_t v = 0; v < mesh.points.size(); ++v) {
@@ -182,10 +289,10 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   // where one corner is held by another node; the mesh's minimum still never drops.
   if (before.inverted > 0) {
     const double mesh_min = before.min_scaled_jacobian;
-    run_sweeps(options.untangle_sweeps, std::numeric_limits<double>::min(), [&](int v) {
+    run_sweeps(options.untangle_sweeps, std::numeric_limits<double>::min(), [&](int v, const NodeStar& star) {
       const double edge = mean_edge(v), h = 1e-4 * edge, volume = 0.1 * edge * edge * edge;
       const auto quality = [&] {
-        return node_quality(mesh, hexes_of[v], v, nullptr, -std::numeric_limits<double>::infinity(), volume);
+        return star_quality(star, mesh.points[v], nullptr, -std::numeric_limits<double>::infinity(), volume);
       };
       const NodeQuality old = quality();
       if (old.min_sj > 0) return false;
@@ -210,15 +317,15 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     });
   }
   // Phase 1: smart Laplacian smoothing towards the hex-edge neighbours' centroid.
-  run_sweeps(options.smoothing_sweeps, 0.7, [&](int v) {
-    const NodeQuality old = node_quality(mesh, hexes_of[v], v);
+  run_sweeps(options.smoothing_sweeps, 0.7, [&](int v, const NodeStar& star) {
+    const NodeQuality old = star_quality(star, mesh.points[v]);
     Vec3 centroid = Vec3::Zero();
     for (int n : neighbours[v]) centroid += mesh.points[n];
     centroid /= static_cast<double>(neighbours[v].size());
     const Vec3 start = mesh.points[v];
     for (double step : {1.0, 0.5, 0.25}) {
       place(v, start + step * (centroid - start));
-      const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
+      const NodeQuality q = star_quality(star, mesh.points[v], nullptr, old.min_sj);
       if (q.min_sj >= old.min_sj && q.kappa < old.kappa) return true;
     }
     mesh.points[v] = start;
@@ -228,17 +335,17 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   // central-difference gradient of the local minimum scaled Jacobian (the worst corner's, where
   // one corner is the minimum); a step is kept only if that minimum rises and no corner gets a
   // condition number above worst_max_kappa (or the node's worst before the step).
-  run_sweeps(options.worst_sweeps, options.worst_target, [&](int v) {
-    const NodeQuality old = node_quality(mesh, hexes_of[v], v);
+  run_sweeps(options.worst_sweeps, options.worst_target, [&](int v, const NodeStar& star) {
+    const NodeQuality old = star_quality(star, mesh.points[v]);
     if (!(old.min_sj < options.worst_target)) return false;
     const double edge = mean_edge(v), h = 1e-4 * edge;
     const Vec3 start = mesh.points[v];
     Vec3 g;
     for (int a = 0; a < 3; ++a) {
       place(v, start + h * Vec3::Unit(a));
-      const double up = node_quality(mesh, hexes_of[v], v).min_sj;
+      const double up = star_quality(star, mesh.points[v]).min_sj;
       place(v, start - h * Vec3::Unit(a));
-      const double down = node_quality(mesh, hexes_of[v], v).min_sj;
+      const double down = star_quality(star, mesh.points[v]).min_sj;
       mesh.points[v] = start;
       g(a) = (up - down) / (2 * h);
     }
@@ -247,7 +354,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     double step = 0.05 * edge;
     for (int k = 0; k < 5; ++k, step *= 0.5) {
       place(v, start + step * direction);
-      const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, old.min_sj);
+      const NodeQuality q = star_quality(star, mesh.points[v], nullptr, old.min_sj);
       if (q.min_sj > old.min_sj + 1e-9 && q.max_kappa <= std::max(old.max_kappa, options.worst_max_kappa)) return true;
     }
     mesh.points[v] = start;
@@ -266,9 +373,9 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
       mesh_min = std::min(mesh_min, hex_scaled_jacobian(hex_points(mesh, c)));
   const double descent_floor = std::max(mesh_min, options.descent_floor);
-  run_sweeps(options.condition_sweeps, 0.7, [&](int v) {
+  run_sweeps(options.condition_sweeps, 0.7, [&](int v, const NodeStar& star) {
     Vec3 g;
-    const NodeQuality old = node_quality(mesh, hexes_of[v], v, &g);
+    const NodeQuality old = star_quality(star, mesh.points[v], &g);
     if (!std::isfinite(old.kappa2) || g.squaredNorm() == 0) return false;
     const double floor = mobility[v] == kSlides ? old.min_sj : std::min(old.min_sj, descent_floor);
     const Vec3 start = mesh.points[v];
@@ -276,7 +383,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     double step = 0.1 * mean_edge(v);
     for (int k = 0; k < 5; ++k, step *= 0.5) {
       place(v, start + step * direction);
-      const NodeQuality q = node_quality(mesh, hexes_of[v], v, nullptr, floor);
+      const NodeQuality q = star_quality(star, mesh.points[v], nullptr, floor);
       if (q.kappa2 < old.kappa2 && q.min_sj >= floor) return true;
     }
     mesh.points[v] = start;

@@ -40,7 +40,7 @@ enum NodeMobility : char {
 /// an edge neighbour of) in each of `hexes` (those holding v): their minimum scaled Jacobian, Σκ,
 /// Σκ² and largest κ, and with `gradient` ∂(Σκ²)/∂x_v, from ∂κ²/∂A = 2A|A⁻¹|² − 2|A|² A⁻ᵀA⁻¹A⁻ᵀ for
 /// A = [x_j−x_i, x_k−x_i, x_l−x_i], computed from the cross products of A's columns (adj A) without
-/// inverting A. An inverted corner makes the sums infinite, but the scan goes on, so min_sj is the
+/// inverting A, four corners at a time in SIMD lanes (the sums' rounding follows the lanes). An inverted corner makes the sums infinite, but the scan goes on, so min_sj is the
 /// true minimum (what untangling raises); one below `reject_below` scaled Jacobian (for a trial
 /// position) ends the scan, with infinite sums and min_sj below reject_below. With a positive
 /// `untangled_volume`, `shortfall` is Σ max(0, untangled_volume − det A)² over the corners scanned
