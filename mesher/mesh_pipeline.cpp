@@ -535,6 +535,13 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // "retries" (the stages' seconds are those of the size kept).
   double tried_seconds = 0, valid_seconds = 0;
   constexpr int kRetries = 4;
+  // A retry says so in the progress line, which would otherwise just start over.
+  const auto retry_progress = [&progress](double at) -> Progress {
+    if (!progress) return {};
+    return [&progress, at](const std::string& stage, double fraction) {
+      progress(fmt::format("{:<8} (retry at h {:.4g})", stage, at), fraction);
+    };
+  };
   for (int attempt = 0; attempt <= kRetries; ++attempt) {
     if (attempt > 0 && front::estimated_hexes(input, size) > static_cast<double>(options.max_hexes)) break;
     std::string reason;
@@ -542,12 +549,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     const auto started = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
     try {
-      // A retry says so in the progress line, which would otherwise just start over.
-      const Progress retry_progress = [&](const std::string& stage, double fraction) {
-        progress(fmt::format("{:<8} (retry at h {:.4g})", stage, size), fraction);
-      };
-      valid = mesh_at_size(input, on_input, curves, options, size, name,
-                           attempt > 0 && progress ? retry_progress : progress);
+      valid = mesh_at_size(input, on_input, curves, options, size, name, attempt > 0 ? retry_progress(size) : progress);
       valid_seconds = elapsed();
       tried_seconds += valid_seconds;
       const Accuracy a = accuracy(*valid);
@@ -579,6 +581,45 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   }
   if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
   valid = remedy_poor_minimum(std::move(*valid), input, on_input, curves, options, name, progress);
+  // Still poor after the remedies where the features allow more: once, 0.7 of the size, kept
+  // under the remedies' rule (kRemedyGain higher, no less accurate). Details narrower than h
+  // (chamfers, thin walls, a gap between holes) need a smaller h more than any remedy at this
+  // one: on unseen parts, a cooker's top 0.030 → 0.210, a pipe 0.248 → 0.348, a bracket's
+  // chamfers 0.218 → 0.339, an opened microwave 0.173 → 0.282; a propeller's blades, a ring
+  // with a post and a knife edge stayed as they were (≈3× the hexes, and time, where it runs).
+  if (const double poor = valid->optimisation.min_scaled_jacobian_after;
+      !options.shell_only && poor < kPoorMinimum &&
+      front::scaled_jacobian_ceiling(valid->sharpest) - poor >= kRemedyGain &&
+      front::estimated_hexes(input, 0.7 * valid->size) <= static_cast<double>(options.max_hexes)) {
+    const double smaller = 0.7 * valid->size, at = valid->size;
+    const Accuracy here = accuracy(*valid);
+    const Accuracy bound{std::max(here.volume, kAccuracyLimit.volume), std::max(here.distance, kAccuracyLimit.distance)};
+    const auto started = std::chrono::steady_clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+    std::optional<MeshResult> finer;
+    double finer_seconds = 0;  // its stages', without its remedies
+    try {
+      MeshResult made = mesh_at_size(input, on_input, curves, options, smaller, name, retry_progress(smaller));
+      finer_seconds = elapsed();
+      finer = remedy_poor_minimum(std::move(made), input, on_input, curves, options, name, retry_progress(smaller));
+    } catch (const MeshingFailure&) {  // no valid mesh at that size
+    }
+    if (finer && finer->optimisation.min_scaled_jacobian_after - poor >= kRemedyGain && within(accuracy(*finer), bound)) {
+      // The coarser mesh's time (its stages and its remedies) counts as a retry.
+      for (const StageSeconds& stage : valid->seconds)
+        if (stage.stage == "remedies") tried_seconds += stage.seconds;
+      tried_seconds += finer_seconds;
+      valid_seconds = finer_seconds;
+      const std::string why = fmt::format("its minimum scaled Jacobian was {:.3f}", poor);
+      if (first_reason.empty()) first_reason = why;
+      else
+        finer->warnings.insert(finer->warnings.begin(), fmt::format("{}: at size {:.4g} {}, so 0.7 of it was used",
+                                                                    name, at, why));
+      valid = std::move(finer);
+    } else {
+      tried_seconds += elapsed();
+    }
+  }
   if (tried_seconds > valid_seconds) valid->seconds.push_back({"retries", tried_seconds - valid_seconds});
   if (valid->size != first)
     valid->warnings.insert(valid->warnings.begin(),
