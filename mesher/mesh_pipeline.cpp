@@ -587,8 +587,11 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // one: on unseen parts, a cooker's top 0.030 → 0.210, a pipe 0.248 → 0.348, a bracket's
   // chamfers 0.218 → 0.339, an opened microwave 0.173 → 0.282; a propeller's blades, a ring
   // with a post and a knife edge stayed as they were (≈3× the hexes, and time, where it runs).
+  // Not past kFinerHexes: the finer mesh and each remedy's at its size have ≈3× the hexes, which
+  // for a plate with nine Ø1 holes (472k hexes, 172 s) went past 15 minutes on two cores.
+  constexpr std::size_t kFinerHexes = 250000;
   if (const double poor = valid->optimisation.min_scaled_jacobian_after;
-      !options.shell_only && poor < kPoorMinimum &&
+      !options.shell_only && poor < kPoorMinimum && valid->mesh.hexes.size() <= kFinerHexes &&
       front::scaled_jacobian_ceiling(valid->sharpest) - poor >= kRemedyGain &&
       front::estimated_hexes(input, 0.7 * valid->size) <= static_cast<double>(options.max_hexes)) {
     const double smaller = 0.7 * valid->size, at = valid->size;
