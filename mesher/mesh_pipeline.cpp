@@ -599,13 +599,16 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     const Accuracy bound{std::max(here.volume, kAccuracyLimit.volume), std::max(here.distance, kAccuracyLimit.distance)};
     const auto started = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+    MeshOptions trial = options;  // within the remedies' hex bound, like theirs
+    trial.max_hexes = std::min(options.max_hexes, static_cast<std::size_t>(kRemedyHexes * valid->mesh.hexes.size()));
     std::optional<MeshResult> finer;
     double finer_seconds = 0;  // its stages', without its remedies
     try {
-      MeshResult made = mesh_at_size(input, on_input, curves, options, smaller, name, retry_progress(smaller));
+      MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
       finer_seconds = elapsed();
-      finer = remedy_poor_minimum(std::move(made), input, on_input, curves, options, name, retry_progress(smaller));
+      finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
     } catch (const MeshingFailure&) {  // no valid mesh at that size
+    } catch (const InputError&) {     // more hexes than that bound
     }
     if (finer && finer->optimisation.min_scaled_jacobian_after - poor >= kRemedyGain && within(accuracy(*finer), bound)) {
       // The coarser mesh's time (its stages and its remedies) counts as a retry.
