@@ -400,6 +400,20 @@ constexpr Accuracy kAccuracyAim{0.008, 0.004};  // what a retry aims at, inside 
 //   filleted block at 0.283 would have traded 0.11 of mean for 0.065 of minimum.
 // Each costs one more meshing where it runs; they run once, on the size a default-size run keeps.
 constexpr double kPoorMinimum = 0.25, kRemedyHexes = 4;
+// The accuracy a mesh made to replace `m` must keep: each error within its limit or m's.
+Accuracy no_less_accurate_than(const MeshResult& m) {
+  const Accuracy a = accuracy(m);
+  return {std::max(a.volume, kAccuracyLimit.volume), std::max(a.distance, kAccuracyLimit.distance)};
+}
+// Whether `candidate` replaces a mesh whose minimum is `so_far`: kRemedyGain higher, within `bound`.
+bool worth_keeping(const MeshResult& candidate, double so_far, const Accuracy& bound) {
+  return candidate.optimisation.min_scaled_jacobian_after - so_far >= kRemedyGain && within(accuracy(candidate), bound);
+}
+// --max-hexes for a mesh made to replace `m`: at most kRemedyHexes times its hexes.
+std::size_t replacement_hex_cap(const MeshOptions& options, const MeshResult& m) {
+  return std::min(options.max_hexes, static_cast<std::size_t>(kRemedyHexes * m.mesh.hexes.size()));
+}
+
 MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const front::SurfaceProjector& on_input,
                                const front::FeatureCurves& curves, const MeshOptions& options,
                                const std::string& name, const Progress& progress) {
@@ -407,9 +421,7 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
   const auto started = std::chrono::steady_clock::now();
   const double first_min = first.optimisation.min_scaled_jacobian_after;
   // Kept only as accurate as the first, or within the limits (so its front is checked for that).
-  const Accuracy first_accuracy = accuracy(first);
-  const Accuracy bound{std::max(first_accuracy.volume, kAccuracyLimit.volume),
-                       std::max(first_accuracy.distance, kAccuracyLimit.distance)};
+  const Accuracy bound = no_less_accurate_than(first);
   const Vec3 worst = summarize_quality(first.mesh).worst_hex_centre;
   const auto near_worst_hex = [&](const std::vector<Vec3>& points) {
     return std::any_of(points.begin(), points.end(), [&](const Vec3& p) { return (p - worst).norm() <= first.size; });
@@ -442,7 +454,7 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
   MeshOptions best_options = options;  // what made `best` (or `first`)
   std::string warning;
   const auto try_remedy = [&](MeshOptions trial, const std::string& label, const std::string& why) {
-    trial.max_hexes = std::min(options.max_hexes, static_cast<std::size_t>(kRemedyHexes * first.mesh.hexes.size()));
+    trial.max_hexes = replacement_hex_cap(options, first);
     std::optional<MeshResult> second;
     try {
       second = mesh_at_size(input, on_input, curves, trial, first.size, name,
@@ -455,9 +467,7 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
     } catch (const InputError&) {     // too many hexes this way
     }
     const double best_min = (best ? *best : first).optimisation.min_scaled_jacobian_after;
-    if (!second || !(second->optimisation.min_scaled_jacobian_after - best_min >= kRemedyGain) ||
-        !within(accuracy(*second), bound))
-      return;
+    if (!second || !worth_keeping(*second, best_min, bound)) return;
     best = std::move(second);
     best_options = trial;
     warning = why;
@@ -595,12 +605,11 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       front::scaled_jacobian_ceiling(valid->sharpest) - poor >= kRemedyGain &&
       front::estimated_hexes(input, 0.7 * valid->size) <= static_cast<double>(options.max_hexes)) {
     const double smaller = 0.7 * valid->size, at = valid->size;
-    const Accuracy here = accuracy(*valid);
-    const Accuracy bound{std::max(here.volume, kAccuracyLimit.volume), std::max(here.distance, kAccuracyLimit.distance)};
+    const Accuracy bound = no_less_accurate_than(*valid);
     const auto started = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
-    MeshOptions trial = options;  // within the remedies' hex bound, like theirs
-    trial.max_hexes = std::min(options.max_hexes, static_cast<std::size_t>(kRemedyHexes * valid->mesh.hexes.size()));
+    MeshOptions trial = options;
+    trial.max_hexes = replacement_hex_cap(options, *valid);
     std::optional<MeshResult> finer;
     double finer_seconds = 0;  // its stages', without its remedies
     try {
@@ -610,7 +619,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     } catch (const MeshingFailure&) {  // no valid mesh at that size
     } catch (const InputError&) {     // more hexes than that bound
     }
-    if (finer && finer->optimisation.min_scaled_jacobian_after - poor >= kRemedyGain && within(accuracy(*finer), bound)) {
+    if (finer && worth_keeping(*finer, poor, bound)) {
       // The coarser mesh's time (its stages and its remedies) counts as a retry.
       for (const StageSeconds& stage : valid->seconds)
         if (stage.stage == "remedies") tried_seconds += stage.seconds;
