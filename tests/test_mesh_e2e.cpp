@@ -487,15 +487,15 @@ TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
   // 4.14 is retried for accuracy down to 1.37, where the hexes across the fin end at 0.237 and no
   // remedy gains 0.05; at 0.7 of that size they reach 0.314 (the previous binary wrote the 0.237
   // mesh). Where the accuracy retries end depends on the last bits of the arithmetic (the
-  // sanitizer build stops at 1.342, whose mesh is not poor): the mesh must be above 0.3 either
-  // way, and where the warning says a finer size was used, the size and minimum it states are
-  // checked against the mesh written.
+  // sanitizer build stops at 1.342, whose mesh has 0.262, not poor): the mesh must not be poor
+  // (under 0.25) either way, and where the warning says a finer size was used, the size and
+  // minimum it states are checked against the mesh written, and the mesh must reach 0.3.
   const std::string input = test::source("tests/data/block_with_thin_fin.stl");
   const auto [r, out, j] = run_mesh(input, "-q", "block_with_thin_fin");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Independent ind = check_file(out);
   expect_valid(ind);
-  EXPECT_GT(ind.min_sj, 0.3);
+  EXPECT_GE(ind.min_sj, 0.25);
   expect_follows_input(ind, io::read_surface(input));
   const std::string warnings = j["warnings"].dump();
   std::smatch m;
@@ -507,6 +507,7 @@ TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
   EXPECT_NEAR(j["size"].get<double>(), 0.7 * coarser, 0.7 * 5e-4 * coarser);  // the warning's 4 digits
   EXPECT_TRUE(j["seconds"].contains("retries"));
   EXPECT_GE(ind.min_sj, coarser_min + 0.05 - 5e-4);
+  EXPECT_GT(ind.min_sj, 0.3);
 }
 
 TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
