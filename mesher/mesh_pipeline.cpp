@@ -58,6 +58,11 @@ void refuse_over_hex_limit(const SurfaceMesh& input, const MeshOptions& options,
                                  name, size, estimate, options.max_hexes));
 }
 
+// Wall-clock seconds from `start` to now.
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // Seconds per stage, summed over a stage's runs (the core and what follows run once per layer
 // count tried).
 class StageClock {
@@ -487,7 +492,7 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
     const std::string why = "no hex layer was kept (every hex is a split tetrahedron)";
     try_remedy(trial, "no layers", warning.empty() ? why : warning + ", and " + why);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double seconds = seconds_since(started);
   if (!best) {
     first.seconds.push_back({"remedies", seconds});
     return first;
@@ -557,10 +562,9 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     std::string reason;
     double next = 0.7 * size;
     const auto started = std::chrono::steady_clock::now();
-    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
     try {
       valid = mesh_at_size(input, on_input, curves, options, size, name, attempt > 0 ? retry_progress(size) : progress);
-      valid_seconds = elapsed();
+      valid_seconds = seconds_since(started);
       tried_seconds += valid_seconds;
       const Accuracy a = accuracy(*valid);
       const bool volume_off = a.volume > kAccuracyLimit.volume, distance_off = a.distance > kAccuracyLimit.distance;
@@ -579,7 +583,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       last_volume = {size, a.volume};
       last_distance = {size, a.distance};
     } catch (const MeshingFailure& e) {
-      tried_seconds += elapsed();
+      tried_seconds += seconds_since(started);
       if (!valid && attempt == kRetries)
         throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
                                          first, size));
@@ -607,14 +611,13 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     const double smaller = 0.7 * valid->size, at = valid->size;
     const Accuracy bound = no_less_accurate_than(*valid);
     const auto started = std::chrono::steady_clock::now();
-    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
     MeshOptions trial = options;
     trial.max_hexes = replacement_hex_cap(options, *valid);
     std::optional<MeshResult> finer;
     double finer_seconds = 0;  // its stages', without its remedies
     try {
       MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
-      finer_seconds = elapsed();
+      finer_seconds = seconds_since(started);
       finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
     } catch (const MeshingFailure&) {  // no valid mesh at that size
     } catch (const InputError&) {     // more hexes than that bound
@@ -632,7 +635,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
                                                                     name, at, why));
       valid = std::move(finer);
     } else {
-      tried_seconds += elapsed();
+      tried_seconds += seconds_since(started);
     }
   }
   if (tried_seconds > valid_seconds) valid->seconds.push_back({"retries", tried_seconds - valid_seconds});

@@ -12,4 +12,4 @@ target_link_libraries(mesh_bench PRIVATE plaster_test_support CLI11::CLI11 nlohm
 add_dependencies(mesh_bench plaster)
 
 add_executable(optimise_bench optimise_bench.cpp)
-target_link_libraries(optimise_bench PRIVATE plaster_io plaster_core CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(optimise_bench PRIVATE plaster_io plaster_core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -7,7 +7,6 @@
 #include "mesher/core/quality.h"
 
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
