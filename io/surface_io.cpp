@@ -191,8 +191,8 @@ std::size_t check_topology(const std::string& file, const std::vector<Point>& po
   if (boundary) {
     std::set<std::size_t> loops;
     for (std::size_t v : boundary_vertices) loops.insert(root(parent, v));
-    throw InputError(fmt::format("{}: not closed: {} boundary edges in {} holes (first near {})", file, boundary,
-                                 loops.size(),
+    throw InputError(fmt::format("{}: not closed: {} boundary edges in {} hole{} (first near {})", file,
+                                 boundary, loops.size(), loops.size() == 1 ? "" : "s",
                                  at(points[*std::min_element(boundary_vertices.begin(), boundary_vertices.end())])));
   }
   // Non-manifold vertices: the faces around each vertex must form one fan, i.e. be connected

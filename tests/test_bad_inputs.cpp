@@ -59,7 +59,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"huge_count.off", 2, "declares 3 vertices and 2000000000 faces"},
                       BadCase{"fuzz_ply_property_first.ply", 2, "malformed PLY header"},
                       BadCase{"nan.off", 2, "not a finite number"},
-                      BadCase{"open.off", 2, "not closed: 3 boundary edges in 1 holes"},
+                      BadCase{"open.off", 2, "not closed: 3 boundary edges in 1 hole ("},
                       BadCase{"nonmanifold_edge.off", 2, "edges shared by more than two faces"},
                       BadCase{"nonmanifold_vertex.off", 2, "vertices where separate sheets touch"},
                       BadCase{"nonorientable.off", 2, "non-orientable"},

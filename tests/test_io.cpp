@@ -235,7 +235,7 @@ TEST_P(BadSurfaces, AreRefusedWithAMessageNamingFileAndDefect) {
 
 INSTANTIATE_TEST_SUITE_P(
     Corpus, BadSurfaces,
-    ::testing::Values(BadSurface{"open.off", "not closed: 3 boundary edges in 1 holes"},
+    ::testing::Values(BadSurface{"open.off", "not closed: 3 boundary edges in 1 hole ("},
                       BadSurface{"nonorientable.off", "non-orientable: 10 edges"},
                       BadSurface{"nonmanifold_edge.off", "1 edges shared by more than two faces"},
                       BadSurface{"nonmanifold_vertex.off", "1 vertices where separate sheets touch"},
