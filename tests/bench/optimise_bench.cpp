@@ -22,10 +22,13 @@ int main(int argc, char** argv) {
   std::string mesh_path, json_path;
   double jitter = 0.15;
   int repeats = 5;
+  OptimiseOptions options;
   app.add_option("mesh", mesh_path, "hex mesh (.vtu or .vtk), e.g. one `plaster mesh` wrote")->required();
   app.add_option("--jitter", jitter, "interior nodes moved by up to this share of their shortest hex edge");
   app.add_option("--repeats", repeats, "optimiser runs on fresh copies of the input (the fastest is reported)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--descent-sweeps", options.condition_sweeps, "passes of the Σκ² descent (the optimiser's default otherwise)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--json", json_path, "also write the result here");
   CLI11_PARSE(app, argc, argv);
 
@@ -53,7 +56,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < repeats; ++r) {
     HexMesh m = input;
     const auto start = std::chrono::steady_clock::now();
-    result = optimise(m, mobility, {});
+    result = optimise(m, mobility, options);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(seconds.begin(), seconds.end());
@@ -61,6 +64,7 @@ int main(int argc, char** argv) {
                               {"hexes", mesh.hexes.size()},
                               {"nodes", mesh.points.size()},
                               {"jitter", jitter},
+                              {"descent_sweeps", options.condition_sweeps},
                               {"inverted_before", before.inverted},
                               {"min_scaled_jacobian_before", before.min_scaled_jacobian},
                               {"min_scaled_jacobian_after", result.min_scaled_jacobian_after},
