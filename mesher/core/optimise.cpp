@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
+#include <span>
 #ifdef __AVX__
 #include <immintrin.h>
 #endif
@@ -16,10 +18,6 @@
 namespace plaster {
 
 namespace {
-// The 12 edges of a VTK hexahedron.
-constexpr int kHexEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                  {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-
 // For a hex node L, the 4 corners whose Jacobian moves with it: L's own corner (column −1,
 // every column changes) and the 3 corners that have L as edge neighbour nb[column].
 struct MovingCorner {
@@ -36,6 +34,50 @@ const std::array<std::array<MovingCorner, 4>, 8> kMovingCorners = [] {
   }
   return t;
 }();
+
+// A list of ids per node (its hexes, its edge neighbours) in one array: node v's are
+// items[offset[v], offset[v + 1]) — no allocation per node (a vector per node took 0.17 s of
+// the optimiser's set-up on a 142k-node mesh, called twice by the pipeline).
+struct NodeLists {
+  std::vector<int> offset, items;
+  std::span<const int> operator[](std::size_t v) const {
+    return {items.data() + offset[v], items.data() + offset[v + 1]};
+  }
+};
+
+// The hexes holding each node, in hex order.
+NodeLists hexes_of_nodes(const HexMesh& mesh) {
+  NodeLists l;
+  l.offset.assign(mesh.points.size() + 1, 0);
+  for (const Hex& h : mesh.hexes)
+    for (int v : h) ++l.offset[v + 1];
+  std::partial_sum(l.offset.begin(), l.offset.end(), l.offset.begin());
+  l.items.resize(l.offset.back());
+  std::vector<int> fill(l.offset.begin(), l.offset.end() - 1);
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
+    for (int v : mesh.hexes[c]) l.items[fill[v]++] = static_cast<int>(c);
+  return l;
+}
+
+// The nodes joined to each node by a hex edge, in increasing order, from the hexes of each node.
+NodeLists edge_neighbours(const HexMesh& mesh, const NodeLists& hexes_of) {
+  NodeLists l;
+  l.offset.reserve(mesh.points.size() + 1);
+  l.offset.push_back(0);
+  std::vector<int> around;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    around.clear();
+    for (int c : hexes_of[v]) {
+      const Hex& h = mesh.hexes[c];
+      const auto local = std::find(h.begin(), h.end(), static_cast<int>(v)) - h.begin();
+      for (int n : kHexCornerNeighbours[local]) around.push_back(h[n]);
+    }
+    std::sort(around.begin(), around.end());
+    l.items.insert(l.items.end(), around.begin(), std::unique(around.begin(), around.end()));
+    l.offset.push_back(static_cast<int>(l.items.size()));
+  }
+  return l;
+}
 }  // namespace
 
 namespace {
@@ -71,7 +113,7 @@ Lanes3 cross(const Lanes3& u, const Lanes3& w) {
 Lanes dot(const Lanes3& u, const Lanes3& w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; }
 
 // Fills `star` (reusing its storage) with the moving corners of v in each of `hexes`.
-void gather_node_star(const HexMesh& mesh, const std::vector<int>& hexes, int v, NodeStar& star) {
+void gather_node_star(const HexMesh& mesh, std::span<const int> hexes, int v, NodeStar& star) {
   star.clear();
   int lane = 4;
   for (int c : hexes) {
@@ -176,7 +218,7 @@ NodeQuality star_quality(const NodeStar& star, const Vec3& p, Vec3* gradient = n
 }
 }  // namespace
 
-NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient,
+NodeQuality node_quality(const HexMesh& mesh, std::span<const int> hexes, int v, Vec3* gradient,
                          double reject_below, double untangled_volume) {
   NodeStar star;
   gather_node_star(mesh, hexes, v, star);
@@ -196,19 +238,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   r.min_scaled_jacobian_before = before.min_scaled_jacobian;
   r.mean_condition_before = before.mean_corner_condition;
 
-  std::vector<std::vector<int>> hexes_of(mesh.points.size()), neighbours(mesh.points.size());
-  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
-    for (int v : mesh.hexes[c]) hexes_of[v].push_back(static_cast<int>(c));
-    for (const auto& e : kHexEdges) {
-      const int a = mesh.hexes[c][e[0]], b = mesh.hexes[c][e[1]];
-      neighbours[a].push_back(b);
-      neighbours[b].push_back(a);
-    }
-  }
-  for (auto& n : neighbours) {
-    std::sort(n.begin(), n.end());
-    n.erase(std::unique(n.begin(), n.end()), n.end());
-  }
+  const NodeLists hexes_of = hexes_of_nodes(mesh), neighbours = edge_neighbours(mesh, hexes_of);
   // Only nodes of hexes worth improving are visited at first (good layer hexes have SJ ≈ 0.8);
   // a node that moves re-activates its neighbours, one that cannot move rests.
   const auto initial_active = [&](double below) {

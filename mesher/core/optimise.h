@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <limits>
+#include <span>
 #include <vector>
 
 namespace plaster {
@@ -53,7 +54,7 @@ struct NodeQuality {
   double max_kappa = 0;  ///< the largest corner κ
   double shortfall = 0;
 };
-NodeQuality node_quality(const HexMesh& mesh, const std::vector<int>& hexes, int v, Vec3* gradient = nullptr,
+NodeQuality node_quality(const HexMesh& mesh, std::span<const int> hexes, int v, Vec3* gradient = nullptr,
                          double reject_below = -std::numeric_limits<double>::infinity(),
                          double untangled_volume = 0);
 
