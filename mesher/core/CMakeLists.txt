@@ -7,7 +7,7 @@ add_library(plaster_core
   surface_mesh.cpp)
 target_include_directories(plaster_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/plaster>)
-# OpenMP: the optimiser moves the nodes of one colour in parallel.
+# OpenMP: the optimiser moves the nodes of one colour in parallel; the quality summary scores blocks of hexes in parallel.
 target_link_libraries(plaster_core PUBLIC Eigen3::Eigen OpenMeshCore PRIVATE OpenMP::OpenMP_CXX fmt::fmt)
 if(PLASTER_SANITIZE)
   # The sanitised static libraries need the sanitiser runtimes in whatever links them (also an

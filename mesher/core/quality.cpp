@@ -92,31 +92,56 @@ QualitySummary summarize_quality(const HexMesh& mesh) {
       make_histogram({3.0, 3.1, 3.2, 3.3, 3.5, 3.75, 4.0, 4.5, 5.0, 6.0, 8.0, 10.0, 20.0, kInf});
   if (mesh.hexes.empty()) return s;
 
+  // Sums per block of hexes, added up in block order: the same result on any number of threads.
+  struct Block {
+    double kappa_sum = 0, max_kappa = 0, volume = 0;
+    std::size_t kappa_count = 0, inverted = 0, inverted_corners = 0;
+    Histogram sj_histogram, kappa_histogram;
+  };
+  constexpr std::size_t kBlockHexes = 4096;
+  const std::size_t block_count = (mesh.hexes.size() + kBlockHexes - 1) / kBlockHexes;
+  std::vector<Block> blocks(block_count, {0, 0, 0, 0, 0, 0, s.scaled_jacobian_histogram, s.corner_condition_histogram});
   std::vector<double> sj(mesh.hexes.size());
+#pragma omp parallel for schedule(dynamic) if (block_count > 1)
+  for (std::size_t b = 0; b < block_count; ++b) {
+    Block& part = blocks[b];
+    for (std::size_t c = b * kBlockHexes; c < std::min(mesh.hexes.size(), (b + 1) * kBlockHexes); ++c) {
+      const HexPoints x = hex_points(mesh, c);
+      double min_sj = kInf;
+      bool inverted = false;
+      for (int k = 0; k < 8; ++k) {
+        const Mat3 a = corner_jacobian(x, k);
+        min_sj = std::min(min_sj, corner_scaled_jacobian(a));
+        const double kappa = corner_condition_number(a);
+        if (kappa == kInf) {
+          inverted = true;
+          ++part.inverted_corners;
+          continue;
+        }
+        part.kappa_sum += kappa;
+        ++part.kappa_count;
+        part.max_kappa = std::max(part.max_kappa, kappa);
+        add_to_histogram(part.kappa_histogram, kappa);
+      }
+      part.inverted += inverted;
+      sj[c] = min_sj;
+      add_to_histogram(part.sj_histogram, min_sj);
+      part.volume += hex_volume(x);
+    }
+  }
   double kappa_sum = 0;
   std::size_t kappa_count = 0;
-  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
-    const HexPoints x = hex_points(mesh, c);
-    double min_sj = kInf;
-    bool inverted = false;
-    for (int k = 0; k < 8; ++k) {
-      const Mat3 a = corner_jacobian(x, k);
-      min_sj = std::min(min_sj, corner_scaled_jacobian(a));
-      const double kappa = corner_condition_number(a);
-      if (kappa == kInf) {
-        inverted = true;
-        ++s.inverted_corners;
-        continue;
-      }
-      kappa_sum += kappa;
-      ++kappa_count;
-      s.max_corner_condition = std::max(s.max_corner_condition, kappa);
-      add_to_histogram(s.corner_condition_histogram, kappa);
-    }
-    s.inverted += inverted;
-    sj[c] = min_sj;
-    add_to_histogram(s.scaled_jacobian_histogram, min_sj);
-    s.volume += hex_volume(x);
+  for (const Block& part : blocks) {
+    kappa_sum += part.kappa_sum;
+    kappa_count += part.kappa_count;
+    s.max_corner_condition = std::max(s.max_corner_condition, part.max_kappa);
+    s.volume += part.volume;
+    s.inverted += part.inverted;
+    s.inverted_corners += part.inverted_corners;
+    for (std::size_t i = 0; i < part.sj_histogram.counts.size(); ++i)
+      s.scaled_jacobian_histogram.counts[i] += part.sj_histogram.counts[i];
+    for (std::size_t i = 0; i < part.kappa_histogram.counts.size(); ++i)
+      s.corner_condition_histogram.counts[i] += part.kappa_histogram.counts[i];
   }
   s.mean_corner_condition = kappa_count ? kappa_sum / kappa_count : 0;
   double sj_sum = 0;
