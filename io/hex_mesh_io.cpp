@@ -344,8 +344,13 @@ void write_grid(const std::filesystem::path& path, vtkDataObject* grid) {
     auto writer = Ptr<vtkXMLUnstructuredGridWriter>::New();
     run(writer, [](vtkXMLUnstructuredGridWriter& w) {
       w.WriteToOutputStringOn();
-      w.SetDataModeToBinary();
+      // Raw binary after the XML (ParaView's own choice) rather than base64 inside it, and the
+      // fastest zlib level: coordinates compress little at any level, so on the flange's 124k
+      // hexes this wrote 8.4 MB in 0.27 s instead of 11.0 MB in 0.45 s.
+      w.SetDataModeToAppended();
+      w.EncodeAppendedDataOff();
       w.SetCompressorTypeToZLib();
+      w.SetCompressionLevel(1);
     });
     check();
     const std::string text = writer->GetOutputString();
