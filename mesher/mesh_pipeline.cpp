@@ -157,6 +157,7 @@ Raised fill_and_raise(MeshResult r, const front::Layers& layers, const front::Su
   first_phases.condition_sweeps = 0;
   const double share = share_before_descent(options.optimise);
   const std::string label = note.empty() ? "optimise" : "optimise " + note;
+  r.condition_before_optimising = summarize_quality(r.mesh).mean_corner_condition;
   r.optimisation = optimise(r.mesh, freedom.mobility, first_phases, freedom.project, [&](double f) {
     if (progress) progress(label, share * f);
   });
@@ -186,7 +187,6 @@ void descend_and_check(Raised& raised, const SurfaceMesh& input, const MeshOptio
       if (progress) progress("optimise", share + (1 - share) * f);
     });
     r.optimisation.min_scaled_jacobian_after = descent.min_scaled_jacobian_after;
-    r.optimisation.mean_condition_after = descent.mean_condition_after;
     r.optimisation.moves += descent.moves;
     drop_unused_points(r.mesh);
   }

@@ -75,6 +75,7 @@ struct MeshResult {
   double size = 0;                      ///< the h used
   VoidFill core;
   OptimiseResult optimisation;
+  double condition_before_optimising = 0;  ///< mean corner κ of the assembled mesh, before the optimiser
   SelfCheck check;
   double boundary_distance = 0;         ///< two-sided distance, mesh boundary ↔ input surface
   double input_volume = 0;              ///< volume enclosed by the input surface

@@ -72,7 +72,7 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
                {"peeled_tetrahedra", r.core.peeled}};
   j["optimisation"] = {{"moves", r.optimisation.moves},
                        {"min_scaled_jacobian_before", r.optimisation.min_scaled_jacobian_before},
-                       {"mean_corner_condition_before", r.optimisation.mean_condition_before}};
+                       {"mean_corner_condition_before", r.condition_before_optimising}};
   j["check"] = {{"ok", r.check.ok},
                 {"interior_faces", r.check.interior_faces},
                 {"boundary_faces", r.check.boundary_faces},

@@ -234,9 +234,8 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     mesh.points[v] = mobility[v] == kSlides && project ? project(v, p) : p;
   };
   OptimiseResult r;
-  const QualitySummary before = summarize_quality(mesh);
-  r.min_scaled_jacobian_before = before.min_scaled_jacobian;
-  r.mean_condition_before = before.mean_corner_condition;
+  r.min_scaled_jacobian_before = min_scaled_jacobian(mesh);
+  const bool tangled = r.min_scaled_jacobian_before <= 0;  // some corner with det A ≤ 0
 
   const NodeLists hexes_of = hexes_of_nodes(mesh), neighbours = edge_neighbours(mesh, hexes_of);
   // Only nodes of hexes worth improving are visited at first (good layer hexes have SJ ≈ 0.8);
@@ -272,7 +271,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
       by_colour[k].push_back(static_cast<int>(v));
     }
   }
-  const int total_sweeps = std::max(1, (before.inverted > 0 ? options.untangle_sweeps : 0) + options.smoothing_sweeps +
+  const int total_sweeps = std::max(1, (tangled ? options.untangle_sweeps : 0) + options.smoothing_sweeps +
                                              options.condition_sweeps + options.worst_sweeps);
   int sweeps_done = 0;
   const auto run_sweeps = [&](int sweeps, double active_below, const auto& try_move) {
@@ -317,8 +316,8 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   // shortfall from a tenth of the cubed local edge length (central-difference gradient; first
   // step half that edge, halved 6 times). A sum, unlike the minimum phase 2 raises, moves on
   // where one corner is held by another node; the mesh's minimum still never drops.
-  if (before.inverted > 0) {
-    const double mesh_min = before.min_scaled_jacobian;
+  if (tangled) {
+    const double mesh_min = r.min_scaled_jacobian_before;
     run_sweeps(options.untangle_sweeps, std::numeric_limits<double>::min(), [&](int v, const NodeStar& star) {
       const double edge = mean_edge(v), h = 1e-4 * edge, volume = 0.1 * edge * edge * edge;
       const auto quality = [&] {
@@ -398,10 +397,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
   // the flange failed for that, at every step length.) Sliding nodes keep their local minimum:
   // freed too, they drifted on a cone's Ø0.6 tip at h 0.4 and left its rim 0.52% of the
   // diagonal from the mesh, over the 0.5% goal (0.47% kept).
-  double mesh_min = std::numeric_limits<double>::infinity();
-  if (options.condition_sweeps > 0)
-    for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
-      mesh_min = std::min(mesh_min, hex_scaled_jacobian(hex_points(mesh, c)));
+  const double mesh_min = options.condition_sweeps > 0 ? min_scaled_jacobian(mesh) : 0.0;
   const double descent_floor = std::max(mesh_min, options.descent_floor);
   run_sweeps(options.condition_sweeps, 0.7, [&](int v, const NodeStar& star) {
     Vec3 g;
@@ -419,9 +415,7 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
     mesh.points[v] = start;
     return false;
   });
-  const QualitySummary after = summarize_quality(mesh);
-  r.min_scaled_jacobian_after = after.min_scaled_jacobian;
-  r.mean_condition_after = after.mean_corner_condition;
+  r.min_scaled_jacobian_after = min_scaled_jacobian(mesh);
   return r;
 }
 

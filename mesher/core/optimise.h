@@ -26,7 +26,6 @@ struct OptimiseOptions {
 
 struct OptimiseResult {
   double min_scaled_jacobian_before = 0, min_scaled_jacobian_after = 0;
-  double mean_condition_before = 0, mean_condition_after = 0;  ///< mean corner κ
   std::size_t moves = 0;  ///< accepted node moves over all sweeps
 };
 

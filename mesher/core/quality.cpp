@@ -57,6 +57,13 @@ double hex_scaled_jacobian(const HexPoints& x) {
   return m;
 }
 
+double min_scaled_jacobian(const HexMesh& mesh) {
+  double m = kInf;
+#pragma omp parallel for reduction(min : m) if (mesh.hexes.size() > 4096)
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) m = std::min(m, hex_scaled_jacobian(hex_points(mesh, c)));
+  return m;
+}
+
 double hex_condition(const HexPoints& x) {
   double m = 0;
   for (int c = 0; c < 8; ++c) m = std::max(m, corner_condition_number(corner_jacobian(x, c)));

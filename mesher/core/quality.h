@@ -25,6 +25,10 @@ double corner_condition_number(const Mat3& a);
 /// Verdict's hex scaled Jacobian: the minimum corner scaled Jacobian over the 8 corners.
 double hex_scaled_jacobian(const HexPoints& x);
 
+/// The minimum hex_scaled_jacobian over the mesh's hexes (+∞ for none): summarize_quality's
+/// min_scaled_jacobian alone, for callers that need only it (the optimiser, before and after).
+double min_scaled_jacobian(const HexMesh& mesh);
+
 /// Verdict's hex condition: max over the 8 corners of κ / 3 (1 = ideal); +∞ if a corner is inverted.
 double hex_condition(const HexPoints& x);
 

@@ -53,13 +53,15 @@ int main(int argc, char** argv) {
 
   std::vector<double> seconds;
   OptimiseResult result;
+  HexMesh m;
   for (int r = 0; r < repeats; ++r) {
-    HexMesh m = input;
+    m = input;
     const auto start = std::chrono::steady_clock::now();
     result = optimise(m, mobility, options);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(seconds.begin(), seconds.end());
+  const QualitySummary after = summarize_quality(m);
   const nlohmann::json out = {{"mesh", mesh_path},
                               {"hexes", mesh.hexes.size()},
                               {"nodes", mesh.points.size()},
@@ -69,7 +71,7 @@ int main(int argc, char** argv) {
                               {"min_scaled_jacobian_before", before.min_scaled_jacobian},
                               {"min_scaled_jacobian_after", result.min_scaled_jacobian_after},
                               {"mean_corner_condition_before", before.mean_corner_condition},
-                              {"mean_corner_condition_after", result.mean_condition_after},
+                              {"mean_corner_condition_after", after.mean_corner_condition},
                               {"moves", result.moves},
                               {"seconds_fastest", seconds.front()},
                               {"seconds_median", seconds[seconds.size() / 2]},
