@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 namespace plaster::front {
@@ -135,9 +136,16 @@ std::function<Vec3(int, const Vec3&)> slide_on_input(const std::vector<Vec3>& po
     if (on_feature[v]) curve_of[v] = curves.curve_at(points[v], kOnCurve * size);
     mobility[v] = on_feature[v] && curve_of[v] < 0 ? kFixed : kSlides;
   }
-  return [curve_of = std::move(curve_of), &input, &curves](int v, const Vec3& p) {
-    const int curve = static_cast<std::size_t>(v) < curve_of.size() ? curve_of[v] : -1;
-    return curve >= 0 ? curves.closest_point(curve, p) : input.closest_point(p);
+  // Each node's last answer on the input is the hint for its next query, a trial position near it:
+  // the search then skips CGAL's own hint (a k-d tree query for the nearest input vertex) and
+  // starts from a tight bound. One entry per node, and a node is moved by one thread at a time.
+  auto last = std::make_shared<std::vector<Vec3>>(curve_of.size(), Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+  return [curve_of = std::move(curve_of), last, &input, &curves](int v, const Vec3& p) {
+    if (static_cast<std::size_t>(v) >= curve_of.size()) return input.closest_point(p);
+    if (curve_of[v] >= 0) return curves.closest_point(curve_of[v], p);
+    Vec3& answer = (*last)[v];
+    answer = std::isnan(answer.x()) ? input.closest_point(p) : input.closest_point(p, answer);
+    return answer;
   };
 }
 

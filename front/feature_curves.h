@@ -48,7 +48,8 @@ inline constexpr double kOnCurve = 0.05;
 /// sharp feature within kOnCurve h of one of the input's feature curves slides along it, other
 /// feature nodes (at the curves' ends, where they meet or turn) stay, the rest slide on the
 /// input. Sets those nodes' `mobility` and returns the projection of a sliding node (safe to call
-/// from several threads; it refers to `input` and `curves`).
+/// from several threads for different nodes, as the optimiser does; it refers to `input` and
+/// `curves`, and keeps each node's last answer as the hint for its next).
 std::function<Vec3(int, const Vec3&)> slide_on_input(const std::vector<Vec3>& points,
                                                      const std::vector<char>& on_feature,
                                                      const SurfaceProjector& input, const FeatureCurves& curves,

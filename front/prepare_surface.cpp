@@ -832,6 +832,11 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p) const {
   return {q.x(), q.y(), q.z()};
 }
 
+Vec3 SurfaceProjector::closest_point(const Vec3& p, const Vec3& hint) const {
+  const Point q = tree_->tree.closest_point(Point(p.x(), p.y(), p.z()), Point(hint.x(), hint.y(), hint.z()));
+  return {q.x(), q.y(), q.z()};
+}
+
 std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle) {
   CgalMesh m = to_cgal(triangles);
   auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;

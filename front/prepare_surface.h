@@ -105,6 +105,9 @@ class SurfaceProjector {
   explicit SurfaceProjector(const SurfaceMesh& triangles);
   ~SurfaceProjector();
   Vec3 closest_point(const Vec3& p) const;
+  /// The same, with `hint` a point on the surface near the answer (an earlier answer for a query
+  /// close to p): the search starts from its distance instead of looking for a hint itself.
+  Vec3 closest_point(const Vec3& p, const Vec3& hint) const;
 
  private:
   struct Tree;

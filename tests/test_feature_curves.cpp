@@ -1,6 +1,8 @@
 // Feature curves: a box's 12 edges end at its corners, a finely faceted cylinder's rims are closed
-// loops and a coarse one's end at every vertex, and closest points stay on the curve asked for.
+// loops and a coarse one's end at every vertex, and closest points stay on the curve asked for;
+// closest points on the input found from a hint are the ones found without.
 #include "front/feature_curves.h"
+#include "front/prepare_surface.h"
 
 #include "tests/support/cad_exports.h"
 
@@ -57,4 +59,24 @@ TEST(FeatureCurves, AFineRimIsAClosedLoopACoarseOneEndsAtEveryVertex) {
   ASSERT_GE(segment, 0);
   EXPECT_EQ(coarse.curve_at(a, 0.05), -1);
   EXPECT_TRUE(coarse.closest_point(segment, a + (a - b)).isApprox(a, 1e-12));
+}
+
+TEST(SurfaceProjector, AHintOnTheSurfaceGivesTheSameClosestPoint) {
+  // A hint only bounds the search: near the answer (the optimiser's case) or across the part, the
+  // closest point is the one found without it.
+  const double radius = 5, length = 12;
+  const front::SurfaceProjector input(test::faceted_cylinder(radius, length, 60));
+  const Vec3 far_hint = input.closest_point({-radius, 0, length});
+  Vec3 previous = input.closest_point({radius, 0, 0});
+  for (int k = 0; k < 200; ++k) {
+    const double t = 0.1 * k;
+    const Vec3 p(6 * std::cos(t), 6 * std::sin(t) - 0.5, 0.06 * k - 0.5);  // outside, inside, past the caps
+    const Vec3 plain = input.closest_point(p);
+    for (const Vec3& hint : {previous, far_hint}) {
+      const Vec3 hinted = input.closest_point(p, hint);
+      EXPECT_NEAR((hinted - p).norm(), (plain - p).norm(), 1e-12) << "query " << k;
+      EXPECT_LT((hinted - plain).norm(), 1e-9) << "query " << k;
+    }
+    previous = plain;
+  }
 }
