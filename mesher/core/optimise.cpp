@@ -140,6 +140,15 @@ void gather_node_star(const HexMesh& mesh, std::span<const int> hexes, int v, No
   }
 }
 
+// Asks the caches for the rows of `hexes`, or for the points those rows name.
+void prefetch_hexes(const HexMesh& mesh, std::span<const int> hexes) {
+  for (int c : hexes) __builtin_prefetch(&mesh.hexes[c]);
+}
+void prefetch_points(const HexMesh& mesh, std::span<const int> hexes) {
+  for (int c : hexes)
+    for (int w : mesh.hexes[c]) __builtin_prefetch(&mesh.points[w]);
+}
+
 // node_quality of the star's node at position p (see optimise.h).
 NodeQuality star_quality(const NodeStar& star, const Vec3& p, Vec3* gradient = nullptr,
                          double reject_below = -std::numeric_limits<double>::infinity(),
@@ -290,6 +299,11 @@ OptimiseResult optimise(HexMesh& mesh, const std::vector<char>& mobility, const 
           for (std::ptrdiff_t i = 0; i < count; ++i) {
             const int v = nodes[i];
             if (!active[v]) continue;
+            // The next nodes' hexes and points are fetched while this one is tried: a colour's
+            // nodes are spread over the whole mesh, so the gather's reads are rarely in cache
+            // (3-5% of the optimiser's time on the flange's benchmark).
+            if (i + 2 < count) prefetch_hexes(mesh, hexes_of[nodes[i + 2]]);
+            if (i + 1 < count) prefetch_points(mesh, hexes_of[nodes[i + 1]]);
             gather_node_star(mesh, hexes_of[v], v, star);  // only v moves while it is tried
             if (try_move(v, star)) moved_now[v] = 1, ++moved;
           }
