@@ -810,8 +810,9 @@ TEST(MeshCommand, AShellWithoutAnyLayerIsAnErrorNotAnEmptyFile) {
   const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/wedge.stl") +
                                    " --size 1 --shell-only -q -o " + out.string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
+  // Where the worst hex's front corner has faces nearly back to back, the message also says so.
   EXPECT_TRUE(std::regex_search(r.err, std::regex("no hex layer could be added \\([0-9]+ hexes of the layer would be "
-                                                  "inverted, the worst near \\([-0-9.e, ]+\\)\\)")))
+                                                  "inverted, the worst near \\([-0-9.e, ]+\\)(\\)|, where )")))
       << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
