@@ -78,9 +78,7 @@ NodeLists edge_neighbours(const HexMesh& mesh, const NodeLists& hexes_of) {
   }
   return l;
 }
-}  // namespace
 
-namespace {
 // Four corners side by side, one per SIMD lane (a GCC/Clang vector, as in merge/lanes.h), so that
 // the corners moving with a node are scored four at a time: slot 0 is the corner, slots 1–3 its
 // edge neighbours (kHexCornerNeighbours order), and the node sits in slot column + 1 of each lane.
