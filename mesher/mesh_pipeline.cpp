@@ -595,8 +595,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   }
   if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
   valid = remedy_poor_minimum(std::move(*valid), input, on_input, curves, options, name, progress);
-  // Still poor after the remedies where the features allow more: once, 0.7 of the size, kept
-  // under the remedies' rule (kRemedyGain higher, no less accurate). Details narrower than h
+  // Still poor after the remedies where the features allow more: 0.7 of the size (and 0.49, see
+  // below), kept under the remedies' rule (kRemedyGain higher, no less accurate). Details narrower than h
   // (chamfers, thin walls, a gap between holes) need a smaller h more than any remedy at this
   // one: on unseen parts, a cooker's top 0.030 → 0.210, a pipe 0.248 → 0.348, a bracket's
   // chamfers 0.218 → 0.339, an opened microwave 0.173 → 0.282; a propeller's blades, a ring
@@ -608,19 +608,32 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       !options.shell_only && poor < kPoorMinimum && valid->mesh.hexes.size() <= kFinerHexes &&
       front::scaled_jacobian_ceiling(valid->sharpest) - poor >= kRemedyGain &&
       front::estimated_hexes(input, 0.7 * valid->size) <= static_cast<double>(options.max_hexes)) {
-    const double smaller = 0.7 * valid->size, at = valid->size;
+    const double at = valid->size;
     const Accuracy bound = no_less_accurate_than(*valid);
-    const auto started = std::chrono::steady_clock::now();
-    MeshOptions trial = options;
-    trial.max_hexes = replacement_hex_cap(options, *valid);
     std::optional<MeshResult> finer;
-    double finer_seconds = 0;  // its stages', without its remedies
-    try {
-      MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
-      finer_seconds = seconds_since(started);
-      finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
-    } catch (const MeshingFailure&) {  // no valid mesh at that size
-    } catch (const InputError&) {     // more hexes than that bound
+    double finer_seconds = 0;  // the stages' seconds of `finer`, without its remedies
+    // A finer mesh refused and outside the accuracy limits is one the default size's retries
+    // would have gone on from: so does the trial, once more at 0.7 of it (a chamfered block:
+    // 0.61% of the diagonal at 0.7 h; 0.350 at 0.49 h, where the retries had ended before).
+    for (double smaller = 0.7 * at;; smaller *= 0.7) {
+      const auto started = std::chrono::steady_clock::now();
+      MeshOptions trial = options;
+      trial.max_hexes = replacement_hex_cap(options, finer ? *finer : *valid);
+      if (finer) tried_seconds += finer_seconds;  // the step before, replaced (its remedies are counted)
+      finer.reset();
+      try {
+        MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
+        finer_seconds = seconds_since(started);
+        finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
+        tried_seconds += seconds_since(started) - finer_seconds;
+      } catch (const MeshingFailure&) {  // no valid mesh at that size
+        tried_seconds += seconds_since(started);
+      } catch (const InputError&) {     // more hexes than that bound
+        tried_seconds += seconds_since(started);
+      }
+      if (!finer || worth_keeping(*finer, poor, bound) || within(accuracy(*finer), kAccuracyLimit) ||
+          smaller < 0.6 * at || front::estimated_hexes(input, 0.7 * smaller) > static_cast<double>(options.max_hexes))
+        break;
     }
     if (finer && worth_keeping(*finer, poor, bound)) {
       // The coarser mesh's time (its stages and its remedies) counts as a retry.
@@ -631,11 +644,11 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       const std::string why = fmt::format("its minimum scaled Jacobian was {:.3f}", poor);
       if (first_reason.empty()) first_reason = why;
       else
-        finer->warnings.insert(finer->warnings.begin(), fmt::format("{}: at size {:.4g} {}, so 0.7 of it was used",
-                                                                    name, at, why));
+        finer->warnings.insert(finer->warnings.begin(), fmt::format("{}: at size {:.4g} {}, so {:.2g} of it was used",
+                                                                    name, at, why, finer->size / at));
       valid = std::move(finer);
-    } else {
-      tried_seconds += seconds_since(started);
+    } else if (finer) {
+      tried_seconds += finer_seconds;
     }
   }
   if (tried_seconds > valid_seconds) valid->seconds.push_back({"retries", tried_seconds - valid_seconds});

@@ -481,17 +481,13 @@ TEST(MeshCommand, TwoLayersFewerAreKeptPastOneThatDidNotHelpWhenTheyGainMore) {
   expect_follows_input(ind, io::read_surface(input));
 }
 
-TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
-  // tests/data/block_with_thin_fin.stl (gmsh's tessellation of a 30 × 30 × 10 block with a fin
-  // 0.4 thick, 26 long and 8 tall on top), no --size. In the -march=native build the default
-  // 4.14 is retried for accuracy down to 1.37, where the hexes across the fin end at 0.237 and no
-  // remedy gains 0.05; at 0.7 of that size they reach 0.314 (the previous binary wrote the 0.237
-  // mesh). Where the accuracy retries end depends on the last bits of the arithmetic (the
-  // sanitizer build stops at 1.342, whose mesh has 0.262, not poor): the mesh must not be poor
-  // (under 0.25) either way, and where the warning says a finer size was used, the size and
-  // minimum it states are checked against the mesh written, and the mesh must reach 0.3.
-  const std::string input = test::source("tests/data/block_with_thin_fin.stl");
-  const auto [r, out, j] = run_mesh(input, "-q", "block_with_thin_fin");
+// Meshes `input` without --size. Where the accuracy retries end depends on the last bits of the
+// arithmetic, so the mesh must not be poor (under 0.25) in any build; where the warning says a
+// finer size was used (0.7 or 0.49 of a coarser one), the size and minimum it states are checked
+// against the mesh written, and the mesh must reach 0.3.
+namespace {
+void expect_not_poor_finer_where_warned(const std::string& input, const std::string& name) {
+  const auto [r, out, j] = run_mesh(input, "-q", name);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Independent ind = check_file(out);
   expect_valid(ind);
@@ -500,14 +496,33 @@ TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
   const std::string warnings = j["warnings"].dump();
   std::smatch m;
   if (!std::regex_search(warnings, m, std::regex("at size ([0-9.]+) its minimum scaled Jacobian was ([0-9.]+), "
-                                                 "so 0.7 of it was used")))
+                                                 "so (0.7|0.49) of it was used")))
     return;
-  const double coarser = std::stod(m[1]), coarser_min = std::stod(m[2]);
+  const double coarser = std::stod(m[1]), coarser_min = std::stod(m[2]), factor = std::stod(m[3]);
   EXPECT_LT(coarser_min, 0.25);
-  EXPECT_NEAR(j["size"].get<double>(), 0.7 * coarser, 0.7 * 5e-4 * coarser);  // the warning's 4 digits
+  EXPECT_NEAR(j["size"].get<double>(), factor * coarser, factor * 5e-4 * coarser);  // the warning's 4 digits
   EXPECT_TRUE(j["seconds"].contains("retries"));
   EXPECT_GE(ind.min_sj, coarser_min + 0.05 - 5e-4);
   EXPECT_GT(ind.min_sj, 0.3);
+}
+}  // namespace
+
+TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
+  // tests/data/block_with_thin_fin.stl (gmsh's tessellation of a 30 × 30 × 10 block with a fin
+  // 0.4 thick, 26 long and 8 tall on top). In the -march=native build the default 4.14 is
+  // retried for accuracy down to 1.37, where the hexes across the fin end at 0.237 and no remedy
+  // gains 0.05; at 0.7 of that size they reach 0.314 (the previous binary wrote the 0.237 mesh).
+  // The sanitizer build's retries stop at 1.342, whose mesh has 0.262, not poor.
+  expect_not_poor_finer_where_warned(test::source("tests/data/block_with_thin_fin.stl"), "block_with_thin_fin");
+}
+
+TEST(MeshCommand, AFinerSizeOutsideTheAccuracyLimitsGoesOnePastIt) {
+  // tests/data/block_chamfered_0.8_ascii.stl (gmsh's ASCII tessellation, full precision, of
+  // tests/bench/cad_parts/block_chamfer_0.8.geo: 50 × 30 × 12, every edge chamfered 0.8). In the
+  // -march=native build the default 3.96 is within the accuracy limits (0.44% of the diagonal)
+  // with one layer at 0.212; at 0.7 of it the mesh is 0.61% off and refused as less accurate,
+  // and at 0.49 of it (1.94) it reaches 0.348 (the previous binary wrote the 0.212 mesh).
+  expect_not_poor_finer_where_warned(test::source("tests/data/block_chamfered_0.8_ascii.stl"), "block_chamfered_ascii");
 }
 
 TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
