@@ -631,8 +631,10 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       } catch (const InputError&) {     // more hexes than that bound
         tried_seconds += seconds_since(started);
       }
+      // The second step starts from a mesh as small as the first did (kFinerHexes).
       if (!finer || worth_keeping(*finer, poor, bound) || within(accuracy(*finer), kAccuracyLimit) ||
-          smaller < 0.6 * at || front::estimated_hexes(input, 0.7 * smaller) > static_cast<double>(options.max_hexes))
+          smaller < 0.6 * at || finer->mesh.hexes.size() > kFinerHexes ||
+          front::estimated_hexes(input, 0.7 * smaller) > static_cast<double>(options.max_hexes))
         break;
     }
     if (finer && worth_keeping(*finer, poor, bound)) {
