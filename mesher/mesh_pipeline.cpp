@@ -611,7 +611,9 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     const double at = valid->size;
     const Accuracy bound = no_less_accurate_than(*valid);
     std::optional<MeshResult> finer;
-    double finer_seconds = 0;  // the stages' seconds of `finer`, without its remedies
+    // Seconds of every step, and of the last one: all of it, and its stages alone (its remedies
+    // are in its own seconds, as the "remedies" stage).
+    double spent = 0, last_step = 0, finer_stages = 0;
     // A finer mesh refused and outside the accuracy limits is one the default size's retries
     // would have gone on from: so does the trial, once more at 0.7 of it (a chamfered block:
     // 0.61% of the diagonal at 0.7 h; 0.350 at 0.49 h, where the retries had ended before).
@@ -619,18 +621,16 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       const auto started = std::chrono::steady_clock::now();
       MeshOptions trial = options;
       trial.max_hexes = replacement_hex_cap(options, finer ? *finer : *valid);
-      if (finer) tried_seconds += finer_seconds;  // the step before, replaced (its remedies are counted)
       finer.reset();
       try {
         MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
-        finer_seconds = seconds_since(started);
+        finer_stages = seconds_since(started);
         finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
-        tried_seconds += seconds_since(started) - finer_seconds;
       } catch (const MeshingFailure&) {  // no valid mesh at that size
-        tried_seconds += seconds_since(started);
       } catch (const InputError&) {     // more hexes than that bound
-        tried_seconds += seconds_since(started);
       }
+      last_step = seconds_since(started);
+      spent += last_step;
       // The second step starts from a mesh as small as the first did (kFinerHexes).
       if (!finer || worth_keeping(*finer, poor, bound) || within(accuracy(*finer), kAccuracyLimit) ||
           smaller < 0.6 * at || finer->mesh.hexes.size() > kFinerHexes ||
@@ -638,19 +638,19 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
         break;
     }
     if (finer && worth_keeping(*finer, poor, bound)) {
-      // The coarser mesh's time (its stages and its remedies) counts as a retry.
+      // The coarser mesh's time (its stages and its remedies) and the steps before count as retries.
       for (const StageSeconds& stage : valid->seconds)
         if (stage.stage == "remedies") tried_seconds += stage.seconds;
-      tried_seconds += finer_seconds;
-      valid_seconds = finer_seconds;
+      tried_seconds += spent - last_step + finer_stages;
+      valid_seconds = finer_stages;
       const std::string why = fmt::format("its minimum scaled Jacobian was {:.3f}", poor);
       if (first_reason.empty()) first_reason = why;
       else
         finer->warnings.insert(finer->warnings.begin(), fmt::format("{}: at size {:.4g} {}, so {:.2g} of it was used",
                                                                     name, at, why, finer->size / at));
       valid = std::move(finer);
-    } else if (finer) {
-      tried_seconds += finer_seconds;
+    } else {
+      tried_seconds += spent;
     }
   }
   if (tried_seconds > valid_seconds) valid->seconds.push_back({"retries", tried_seconds - valid_seconds});

@@ -111,9 +111,8 @@ double volume_error(const MeshResult& r);
 /// of at most 250k hexes still under 0.25 after that, where its features allow 0.05 more, is made
 /// once more at 0.7 of its size (with the same remedies; at 0.49 where that mesh is refused and
 /// outside the accuracy limits and of at most 250k hexes, each step within 4× the hexes of the
-/// one before) and kept under
-/// the same rule. A surface whose features allow
-/// less than 0.3 gets a warning naming the sharpest.
+/// one before) and kept under the same rule. A surface whose features allow less than 0.3 gets a
+/// warning naming the sharpest.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.
 using Progress = std::function<void(const std::string& stage, double fraction)>;
