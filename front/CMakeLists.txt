@@ -5,4 +5,4 @@ add_library(plaster_front
   collisions.cpp
   feature_curves.cpp
   feature_angles.cpp)
-target_link_libraries(plaster_front PUBLIC plaster_core PRIVATE CGAL::CGAL fmt::fmt)
+target_link_libraries(plaster_front PUBLIC plaster_core PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX fmt::fmt)

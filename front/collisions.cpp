@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
+#include <utility>
 
 namespace plaster::front {
 
@@ -109,21 +111,35 @@ std::vector<HexCollision> find_collisions(const HexMesh& mesh, std::size_t first
   Tree tree(boxes.cbegin(), boxes.cend());
   tree.build();
 
+  // The checked hexes in parallel (the tree only reads), each thread's pairs appended at the end
+  // and sorted: the same list whatever the thread count.
   std::vector<HexCollision> found;
-  std::vector<int> candidates;
-  for (std::size_t n = first; n < mesh.hexes.size(); ++n) {
-    candidates.clear();
-    // A Bbox_3 query: the tree compares plain doubles (with the Iso_cuboid_3 itself it ran the
-    // filtered predicates, and touching boxes of neighbouring hexes fell back to exact numbers).
-    tree.all_intersected_primitives(boxes[n].box.bbox(), std::back_inserter(candidates));
-    const HexPoints x = hex_points(mesh, n);
-    for (int m : candidates) {
-      // Each pair once: a checked hex is paired with a later checked one or any unchecked one.
-      if (m == static_cast<int>(n) || (m >= static_cast<int>(first) && m < static_cast<int>(n))) continue;
-      if (share_a_node(mesh.hexes[n], mesh.hexes[m])) continue;
-      if (overlap(x, hex_points(mesh, m))) found.push_back({static_cast<int>(n), m});
+  const std::size_t count = mesh.hexes.size();
+#pragma omp parallel if (count >= first + 1024)
+  {
+    std::vector<HexCollision> mine;
+    std::vector<int> candidates;
+#pragma omp for schedule(dynamic, 256) nowait
+    for (std::size_t n = first; n < count; ++n) {
+      candidates.clear();
+      // A Bbox_3 query: the tree compares plain doubles (with the Iso_cuboid_3 itself it ran the
+      // filtered predicates, and touching boxes of neighbouring hexes fell back to exact numbers).
+      tree.all_intersected_primitives(boxes[n].box.bbox(), std::back_inserter(candidates));
+      const HexPoints x = hex_points(mesh, n);
+      for (int m : candidates) {
+        // Each pair once: a checked hex is paired with a later checked one or any unchecked one.
+        const auto u = static_cast<std::size_t>(m);
+        if (u == n || (u >= first && u < n)) continue;
+        if (share_a_node(mesh.hexes[n], mesh.hexes[u])) continue;
+        if (overlap(x, hex_points(mesh, u))) mine.push_back({static_cast<int>(n), m});
+      }
     }
+#pragma omp critical
+    found.insert(found.end(), mine.begin(), mine.end());
   }
+  std::sort(found.begin(), found.end(), [](const HexCollision& p, const HexCollision& q) {
+    return std::pair(p.a, p.b) < std::pair(q.a, q.b);
+  });
   return found;
 }
 

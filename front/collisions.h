@@ -14,7 +14,7 @@ struct HexCollision {
 };
 
 /// The pairs of hexes that overlap, at least one of them in mesh.hexes[first, end), each pair
-/// once. Broad phase: a CGAL AABB tree over the bounding boxes of all the hexes, queried with the
+/// once, in order of `a`, then `b`. Broad phase: a CGAL AABB tree over the bounding boxes of all the hexes, queried with the
 /// box of each checked hex. Narrow phase: a triangle of one hex's faces (each quad split in two)
 /// intersects one of the other's (CGAL, exact predicates), or one hex's centre or a node lies
 /// inside the other (inverse trilinear map) — a hex swallowed whole, or a corner poking through
