@@ -136,16 +136,18 @@ std::function<Vec3(int, const Vec3&)> slide_on_input(const std::vector<Vec3>& po
     if (on_feature[v]) curve_of[v] = curves.curve_at(points[v], kOnCurve * size);
     mobility[v] = on_feature[v] && curve_of[v] < 0 ? kFixed : kSlides;
   }
-  // Each node's last answer on the input is the hint for its next query, a trial position near it:
-  // the search then skips CGAL's own hint (a k-d tree query for the nearest input vertex) and
-  // starts from a tight bound. One entry per node, and a node is moved by one thread at a time.
-  auto last = std::make_shared<std::vector<Vec3>>(curve_of.size(), Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
-  return [curve_of = std::move(curve_of), last, &input, &curves](int v, const Vec3& p) {
+  // Each node keeps the input's faces near its last answer: its next query, a trial position
+  // near it, is mostly answered by them without the tree; the rest start the tree's search from
+  // the last answer's distance. One entry per node, and a node is moved by one thread at a time.
+  // The faces kept reach 0.1 h beyond the answer: the optimiser's trial moves are small enough
+  // that they answered 96% of the flange's 1.1M queries and 91–94% on four scan-like solids, from
+  // 2–9 faces on average (the tree: about one query per node and optimiser call); keeping them
+  // 0.25 h or 0.5 h beyond answered no more.
+  auto near = std::make_shared<std::vector<SurfaceNeighbourhood>>(curve_of.size());
+  return [curve_of = std::move(curve_of), near, &input, &curves, reach = 0.1 * size](int v, const Vec3& p) {
     if (static_cast<std::size_t>(v) >= curve_of.size()) return input.closest_point(p);
     if (curve_of[v] >= 0) return curves.closest_point(curve_of[v], p);
-    Vec3& answer = (*last)[v];
-    answer = std::isnan(answer.x()) ? input.closest_point(p) : input.closest_point(p, answer);
-    return answer;
+    return input.closest_point(p, (*near)[v], reach);
   };
 }
 

@@ -49,7 +49,7 @@ inline constexpr double kOnCurve = 0.05;
 /// feature nodes (at the curves' ends, where they meet or turn) stay, the rest slide on the
 /// input. Sets those nodes' `mobility` and returns the projection of a sliding node (safe to call
 /// from several threads for different nodes, as the optimiser does; it refers to `input` and
-/// `curves`, and keeps each node's last answer as the hint for its next).
+/// `curves`, and keeps each node's input faces near its last answer for its next queries).
 std::function<Vec3(int, const Vec3&)> slide_on_input(const std::vector<Vec3>& points,
                                                      const std::vector<char>& on_feature,
                                                      const SurfaceProjector& input, const FeatureCurves& curves,

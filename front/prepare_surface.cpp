@@ -23,6 +23,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -817,10 +818,17 @@ double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spa
 struct SurfaceProjector::Tree {
   CgalMesh mesh;
   FaceTree tree;
-  explicit Tree(const SurfaceMesh& triangles) : mesh(to_cgal(triangles)) {
+  std::vector<Kernel::Triangle_3> triangles;  ///< by face index, for the kept faces' answers
+  explicit Tree(const SurfaceMesh& input) : mesh(to_cgal(input)) {
     tree.insert(faces(mesh).first, faces(mesh).second, mesh);
     tree.build();
     tree.accelerate_distance_queries();  // built now, so concurrent queries only read
+    triangles.resize(mesh.number_of_faces());
+    for (CFace f : faces(mesh)) {
+      const auto h = mesh.halfedge(f);
+      triangles[f.idx()] = {mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                            mesh.point(mesh.target(mesh.next(h)))};
+    }
   }
 };
 
@@ -832,9 +840,47 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p) const {
   return {q.x(), q.y(), q.z()};
 }
 
-Vec3 SurfaceProjector::closest_point(const Vec3& p, const Vec3& hint) const {
-  const Point q = tree_->tree.closest_point(Point(p.x(), p.y(), p.z()), Point(hint.x(), hint.y(), hint.z()));
-  return {q.x(), q.y(), q.z()};
+Vec3 SurfaceProjector::closest_point(const Vec3& p, SurfaceNeighbourhood& near, double reach) const {
+  const Point query(p.x(), p.y(), p.z());
+  if (near.radius >= 0 && near.count > 0) {
+    // The kept faces' closest point q: every face nearer p than q meets the ball B(p, |p − q|),
+    // which lies in the kept ball when |p − centre| + |p − q| <= radius, so it is a kept face.
+    const auto project = Kernel().construct_projected_point_3_object();
+    Point best = project(tree_->triangles[near.faces[0]], query);
+    double best_distance = CGAL::squared_distance(best, query);
+    for (int i = 1; i < near.count; ++i) {
+      const Point q = project(tree_->triangles[near.faces[i]], query);
+      if (const double d = CGAL::squared_distance(q, query); d < best_distance) best = q, best_distance = d;
+    }
+    if ((p - near.centre).norm() + std::sqrt(best_distance) <= near.radius) {
+      near.answer = {best.x(), best.y(), best.z()};
+      return near.answer;
+    }
+  }
+  const Point q = std::isnan(near.answer.x())
+                      ? tree_->tree.closest_point(query)
+                      : tree_->tree.closest_point(query, Point(near.answer.x(), near.answer.y(), near.answer.z()));
+  near.answer = {q.x(), q.y(), q.z()};
+  if (near.radius == -2) return near.answer;
+  // Keep the faces meeting the ball's box (a few more than the ball's own: still every face that
+  // meets the ball), a quarter as far beyond the answer where too many do, none where still too many.
+  const double distance = (near.answer - p).norm();
+  near.radius = -2;
+  for (double beyond : {reach, reach / 4}) {
+    const double r = distance + beyond;
+    int count = 0;
+    const auto keep = [&](CFace f) {
+      if (count < SurfaceNeighbourhood::kCapacity) near.faces[count] = static_cast<int>(f.idx());
+      ++count;
+    };
+    tree_->tree.all_intersected_primitives(CGAL::Bbox_3(p.x() - r, p.y() - r, p.z() - r, p.x() + r, p.y() + r, p.z() + r),
+                                           boost::make_function_output_iterator(keep));
+    if (count <= SurfaceNeighbourhood::kCapacity) {
+      near.centre = p, near.radius = r, near.count = count;
+      break;
+    }
+  }
+  return near.answer;
 }
 
 std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle) {

@@ -5,6 +5,8 @@
 #include "mesher/core/hex_mesh.h"
 #include "mesher/core/surface_mesh.h"
 
+#include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -98,6 +100,17 @@ bool surfaces_intersect(const SurfaceMesh& a, const SurfaceMesh& b);
 /// every run).
 double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spacing);
 
+/// What SurfaceProjector::closest_point(p, near, reach) keeps between one point's queries: its
+/// last answer, and the faces that meet a ball (its bounding box) around the query that found it.
+struct SurfaceNeighbourhood {
+  static constexpr int kCapacity = 32;
+  Vec3 answer = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  ///< NaN: no query yet
+  Vec3 centre = Vec3::Zero();
+  double radius = -1;  ///< of the ball; < 0: no faces kept (-2: too many faces near, none are kept)
+  int count = 0;
+  std::array<int, kCapacity> faces{};
+};
+
 /// Closest points on a triangle surface for many queries: a CGAL AABB tree built once (with its
 /// distance-query accelerator), so concurrent queries are safe.
 class SurfaceProjector {
@@ -105,9 +118,12 @@ class SurfaceProjector {
   explicit SurfaceProjector(const SurfaceMesh& triangles);
   ~SurfaceProjector();
   Vec3 closest_point(const Vec3& p) const;
-  /// The same, with `hint` a point on the surface near the answer (an earlier answer for a query
-  /// close to p): the search starts from its distance instead of looking for a hint itself.
-  Vec3 closest_point(const Vec3& p, const Vec3& hint) const;
+  /// The same for one of a sequence of nearby queries (a node the optimiser moves), `near` kept
+  /// from the one before. Where the ball around p through the closest of the kept faces lies in
+  /// the kept ball, no other face can be closer and the kept faces answer; otherwise the tree
+  /// does, from the last answer's distance, and the faces meeting the ball about p reaching
+  /// `reach` beyond its answer are kept (less far where more than kCapacity meet it).
+  Vec3 closest_point(const Vec3& p, SurfaceNeighbourhood& near, double reach) const;
 
  private:
   struct Tree;

@@ -61,22 +61,35 @@ TEST(FeatureCurves, AFineRimIsAClosedLoopACoarseOneEndsAtEveryVertex) {
   EXPECT_TRUE(coarse.closest_point(segment, a + (a - b)).isApprox(a, 1e-12));
 }
 
-TEST(SurfaceProjector, AHintOnTheSurfaceGivesTheSameClosestPoint) {
-  // A hint only bounds the search: near the answer (the optimiser's case) or across the part, the
-  // closest point is the one found without it.
+TEST(SurfaceProjector, KeptFacesGiveTheSameClosestPointAsTheTree) {
+  // A point's kept faces answer only where no other face can be closer: along a walk of small
+  // steps (the optimiser's case, answered by them), across jumps, outside, inside and past the
+  // caps, the closest point is the one found without them.
   const double radius = 5, length = 12;
   const front::SurfaceProjector input(test::faceted_cylinder(radius, length, 60));
-  const Vec3 far_hint = input.closest_point({-radius, 0, length});
-  Vec3 previous = input.closest_point({radius, 0, 0});
-  for (int k = 0; k < 200; ++k) {
-    const double t = 0.1 * k;
-    const Vec3 p(6 * std::cos(t), 6 * std::sin(t) - 0.5, 0.06 * k - 0.5);  // outside, inside, past the caps
-    const Vec3 plain = input.closest_point(p);
-    for (const Vec3& hint : {previous, far_hint}) {
-      const Vec3 hinted = input.closest_point(p, hint);
-      EXPECT_NEAR((hinted - p).norm(), (plain - p).norm(), 1e-12) << "query " << k;
-      EXPECT_LT((hinted - plain).norm(), 1e-9) << "query " << k;
-    }
-    previous = plain;
+  front::SurfaceNeighbourhood near;
+  int answered_by_kept = 0;  // the kept ball's centre moves only when the tree answers
+  for (int k = 0; k < 400; ++k) {
+    const Vec3 centre = near.centre;
+    const double t = 0.01 * k + (k % 50 == 49 ? 2.0 : 0.0);
+    const Vec3 p(6 * std::cos(t), 6 * std::sin(t) - 0.5, 0.03 * k - 0.5);
+    const Vec3 plain = input.closest_point(p), kept = input.closest_point(p, near, 0.5);
+    EXPECT_NEAR((kept - p).norm(), (plain - p).norm(), 1e-12) << "query " << k;
+    EXPECT_LT((kept - plain).norm(), 1e-9) << "query " << k;
+    EXPECT_GT(near.count, 0) << "query " << k;
+    answered_by_kept += k > 0 && near.centre == centre;
+  }
+  EXPECT_GT(answered_by_kept, 300);
+}
+
+TEST(SurfaceProjector, WhereTooManyFacesAreNearNoneAreKept) {
+  // 4000 facets round a cylinder of radius 5 are 0.008 wide: more than kCapacity meet the ball
+  // reaching 0.5 beyond the answer (or 0.125), so the tree answers every query.
+  const front::SurfaceProjector input(test::faceted_cylinder(5, 12, 4000));
+  front::SurfaceNeighbourhood near;
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 p(6 * std::cos(0.001 * k), 6 * std::sin(0.001 * k), 6);
+    EXPECT_LT((input.closest_point(p, near, 0.5) - input.closest_point(p)).norm(), 1e-9) << "query " << k;
+    EXPECT_EQ(near.radius, -2);
   }
 }
