@@ -6,6 +6,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
@@ -17,8 +18,12 @@ namespace plaster::front {
 
 namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Box = Kernel::Iso_cuboid_3;
 using Triangle = Kernel::Triangle_3;
+// The broad phase's boxes in a plain double kernel: comparing doubles is exact anyway, and the
+// filtered kernel's predicates at the tree's leaves (interval arithmetic first) took the
+// flange's layer stage 0.1 s more (0.90 against 0.80 s, the same pairs).
+using BoxKernel = CGAL::Simple_cartesian<double>;
+using Box = BoxKernel::Iso_cuboid_3;
 
 struct ElementBox {
   int hex;
@@ -29,7 +34,7 @@ struct ElementBox {
 struct ElementBoxPrimitive {
   using Id = int;
   using Datum = Box;
-  using Point = Kernel::Point_3;
+  using Point = BoxKernel::Point_3;
   ElementBoxPrimitive() = default;
   explicit ElementBoxPrimitive(std::vector<ElementBox>::const_iterator it) : hex(it->hex), box(it->box) {}
   Id id() const { return hex; }
@@ -38,13 +43,13 @@ struct ElementBoxPrimitive {
   int hex = -1;
   Box box;
 };
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, ElementBoxPrimitive>>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<BoxKernel, ElementBoxPrimitive>>;
 
 Kernel::Point_3 point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
 
 Box bounding_box(const HexPoints& x) {
   const Vec3 lo = x.rowwise().minCoeff(), hi = x.rowwise().maxCoeff();
-  return {point(lo), point(hi)};
+  return {BoxKernel::Point_3(lo.x(), lo.y(), lo.z()), BoxKernel::Point_3(hi.x(), hi.y(), hi.z())};
 }
 
 // The 12 triangles of a hex's faces (kHexFaces, each quad split along its 0–2 diagonal).
