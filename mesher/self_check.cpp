@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <vector>
-#include <set>
 
 namespace plaster::mesher {
 
@@ -24,7 +23,9 @@ SelfCheck check_mesh(const HexMesh& mesh) {
   if (mesh.hexes.empty()) return fail("the mesh has no hexes");
   for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
     const Hex& h = mesh.hexes[c];
-    if (std::set<int>(h.begin(), h.end()).size() != 8)
+    Hex sorted = h;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
       return fail(fmt::format("hex {} repeats a node", c));
     for (int v : h)
       if (v < 0 || v >= static_cast<int>(mesh.points.size()))
