@@ -8,7 +8,7 @@ add_library(plaster_mesher
   mesh_pipeline.cpp)
 target_include_directories(plaster_mesher PRIVATE ${TETGEN_INCLUDE})
 target_compile_definitions(plaster_mesher PRIVATE TETLIBRARY)
-target_link_libraries(plaster_mesher PUBLIC plaster_front plaster_core PRIVATE ${TETGEN_LIB} fmt::fmt)
+target_link_libraries(plaster_mesher PUBLIC plaster_front plaster_core PRIVATE ${TETGEN_LIB} OpenMP::OpenMP_CXX fmt::fmt)
 
 add_executable(plaster
   cli/main.cpp

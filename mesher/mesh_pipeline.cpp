@@ -26,15 +26,16 @@ constexpr double kPoorCeiling = 0.3;
 // cost (remedy_poor_minimum, mesh_at_size).
 constexpr double kRemedyGain = 0.05;
 
-// The boundary quads of a hex mesh as a triangle surface (each quad split along a diagonal).
-SurfaceMesh boundary_surface(const HexMesh& mesh) {
+// A hex mesh's boundary quads (its boundary face uses) as a triangle surface, each quad split
+// along a diagonal.
+SurfaceMesh boundary_surface(const std::vector<Vec3>& points, const std::vector<FaceUse>& boundary) {
   std::vector<std::array<int, 3>> triangles;
-  for (const FaceUse& f : boundary_faces(mesh)) {
+  for (const FaceUse& f : boundary) {
     const auto& q = f.oriented;
     triangles.push_back({q[0], q[1], q[2]});
     triangles.push_back({q[0], q[2], q[3]});
   }
-  return triangle_surface(mesh.points, triangles);
+  return triangle_surface(points, triangles);
 }
 // Removes the points no hex uses and renumbers the hexes' nodes to match.
 void drop_unused_points(HexMesh& mesh) {
@@ -195,7 +196,7 @@ void descend_and_check(Raised& raised, const SurfaceMesh& input, const MeshOptio
   r.check = check_mesh(r.mesh);
   if (!r.check.ok) throw SelfCheckFailed(fmt::format("{}: self-check failed: {}", name, r.check.reason));
   if (!options.shell_only) {
-    r.boundary_distance = front::two_sided_distance(boundary_surface(r.mesh), input, 0.1 * r.size);
+    r.boundary_distance = front::two_sided_distance(boundary_surface(r.mesh.points, r.check.boundary), input, 0.1 * r.size);
     const double tolerance = boundary_tolerance(r.bounding_diagonal, r.size);
     if (r.boundary_distance > tolerance)
       throw SizeTooCoarse(fmt::format("{}: self-check failed: the mesh boundary is {:.4g} from the input "

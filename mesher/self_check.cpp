@@ -9,9 +9,36 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstddef>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace plaster::mesher {
+
+namespace {
+// What is wrong with hex c on its own (repeated or missing nodes, a corner not positive or too
+// flat), or nothing.
+std::optional<std::string> hex_defect(const HexMesh& mesh, std::size_t c) {
+  const Hex& h = mesh.hexes[c];
+  Hex sorted = h;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return fmt::format("hex {} repeats a node", c);
+  for (int v : h)
+    if (v < 0 || v >= static_cast<int>(mesh.points.size()))
+      return fmt::format("hex {} refers to missing node {}", c, v);
+  const HexPoints x = hex_points(mesh, c);
+  for (int k = 0; k < 8; ++k) {
+    const Mat3 a = corner_jacobian(x, k);
+    if (!(a.determinant() > 0))
+      return fmt::format("hex {} has a non-positive corner Jacobian at node {} {}", c, h[k], point_text(x.col(k)));
+    if (const double sj = corner_scaled_jacobian(a); !(sj >= kMinCornerScaledJacobian))
+      return fmt::format("hex {} has a flat corner (scaled Jacobian {:.3g}, below {}) at node {} {}", c, sj,
+                         kMinCornerScaledJacobian, h[k], point_text(x.col(k)));
+  }
+  return std::nullopt;
+}
+}  // namespace
 
 SelfCheck check_mesh(const HexMesh& mesh) {
   SelfCheck r;
@@ -21,28 +48,19 @@ SelfCheck check_mesh(const HexMesh& mesh) {
     return r;
   };
   if (mesh.hexes.empty()) return fail("the mesh has no hexes");
-  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
-    const Hex& h = mesh.hexes[c];
-    Hex sorted = h;
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      return fail(fmt::format("hex {} repeats a node", c));
-    for (int v : h)
-      if (v < 0 || v >= static_cast<int>(mesh.points.size()))
-        return fail(fmt::format("hex {} refers to missing node {}", c, v));
-    const HexPoints x = hex_points(mesh, c);
-    for (int k = 0; k < 8; ++k) {
-      const Mat3 a = corner_jacobian(x, k);
-      if (!(a.determinant() > 0))
-        return fail(fmt::format("hex {} has a non-positive corner Jacobian at node {} {}", c, h[k],
-                                point_text(x.col(k))));
-      if (const double sj = corner_scaled_jacobian(a); !(sj >= kMinCornerScaledJacobian))
-        return fail(fmt::format("hex {} has a flat corner (scaled Jacobian {:.3g}, below {}) at node {} "
-                                "{}",
-                                c, sj, kMinCornerScaledJacobian, h[k], point_text(x.col(k))));
-    }
-    r.volume += hex_volume(x);
-  }
+  // The hexes in parallel: each one's defect, if any, and its volume; the first defective hex is
+  // reported and the volumes are added in order, so the result does not depend on the threads.
+  const auto count = static_cast<std::ptrdiff_t>(mesh.hexes.size());
+  std::vector<double> volumes(mesh.hexes.size());
+  std::ptrdiff_t first_defective = count;
+#pragma omp parallel for reduction(min : first_defective) schedule(static) if (count > 4096)
+  for (std::ptrdiff_t c = 0; c < count; ++c)
+    if (hex_defect(mesh, static_cast<std::size_t>(c)))
+      first_defective = std::min(first_defective, c);
+    else
+      volumes[static_cast<std::size_t>(c)] = hex_volume(hex_points(mesh, static_cast<std::size_t>(c)));
+  if (first_defective < count) return fail(*hex_defect(mesh, static_cast<std::size_t>(first_defective)));
+  for (double v : volumes) r.volume += v;
   const std::vector<FaceUse> uses = sorted_face_uses(mesh);
   // An oriented quad and its reverse as the same cyclic sequence read backwards.
   const auto opposite = [](const std::array<int, 4>& a, const std::array<int, 4>& b) {
@@ -67,6 +85,7 @@ SelfCheck check_mesh(const HexMesh& mesh) {
       ++r.interior_faces;
     } else {
       ++r.boundary_faces;
+      r.boundary.push_back(uses[i]);
       const auto& q = uses[i].oriented;
       for (int k = 0; k < 4; ++k) boundary_edges.emplace_back(q[k], q[(k + 1) % 4]);
     }

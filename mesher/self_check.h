@@ -1,10 +1,12 @@
 // The mesher's check of its own output before anything is written.
 #pragma once
 
+#include "mesher/core/hex_faces.h"
 #include "mesher/core/hex_mesh.h"
 #include "mesher/core/quality.h"
 
 #include <string>
+#include <vector>
 
 namespace plaster::mesher {
 
@@ -12,6 +14,7 @@ struct SelfCheck {
   bool ok = true;
   std::string reason;          ///< the first failed property, when !ok
   std::size_t interior_faces = 0, boundary_faces = 0;
+  std::vector<FaceUse> boundary;  ///< the boundary face uses, as boundary_faces(mesh) lists them
   double volume = 0;           ///< Σ hex volumes
 };
 
