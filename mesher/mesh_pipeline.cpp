@@ -596,8 +596,12 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   }
   if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
   valid = remedy_poor_minimum(std::move(*valid), input, on_input, curves, options, name, progress);
-  // Still poor after the remedies where the features allow more: 0.7 of the size (and 0.49, see
-  // below), kept under the remedies' rule (kRemedyGain higher, no less accurate). Details narrower than h
+  // Below issue 6's goal (0.3) after the remedies where the features allow more: 0.7 of the size
+  // (and 0.49, see below), kept under the remedies' rule (kRemedyGain higher, no less accurate).
+  // It waits for less than the goal, not for a poor minimum as the remedies do (they trade mean
+  // for minimum; a finer mesh does not): two unseen parts with a 9-quad fan at a vertex, 0.284 at
+  // their default h 15 on a part 20 thick, reach 0.337 at 0.49 h (0.2 → 1.3 s), while the trial
+  // cost two at 0.276 and 0.293 2–5 s for nothing. Details narrower than h
   // (chamfers, thin walls, a gap between holes) need a smaller h more than any remedy at this
   // one: on unseen parts, a cooker's top 0.030 → 0.210, a pipe 0.248 → 0.348, a bracket's
   // chamfers 0.218 → 0.339, an opened microwave 0.173 → 0.282; a propeller's blades, a ring
@@ -605,8 +609,9 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // Not past kFinerHexes: the finer mesh and each remedy's at its size have ≈3× the hexes, which
   // for a plate with nine Ø1 holes (472k hexes, 172 s) went past 15 minutes on two cores.
   constexpr std::size_t kFinerHexes = 250000;
+  constexpr double kFinerBelow = 0.3;  // issue 6's goal for the minimum scaled Jacobian
   if (const double poor = valid->optimisation.min_scaled_jacobian_after;
-      !options.shell_only && poor < kPoorMinimum && valid->mesh.hexes.size() <= kFinerHexes &&
+      !options.shell_only && poor < kFinerBelow && valid->mesh.hexes.size() <= kFinerHexes &&
       front::scaled_jacobian_ceiling(valid->sharpest) - poor >= kRemedyGain &&
       front::estimated_hexes(input, 0.7 * valid->size) <= static_cast<double>(options.max_hexes)) {
     const double at = valid->size;

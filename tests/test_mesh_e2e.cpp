@@ -499,7 +499,7 @@ void expect_not_poor_finer_where_warned(const std::string& input, const std::str
                                                  "so (0.7|0.49) of it was used")))
     return;
   const double coarser = std::stod(m[1]), coarser_min = std::stod(m[2]), factor = std::stod(m[3]);
-  EXPECT_LT(coarser_min, 0.25);
+  EXPECT_LT(coarser_min, 0.3);  // the trial waits for less than issue 6's goal
   EXPECT_NEAR(j["size"].get<double>(), factor * coarser, factor * 5e-4 * coarser);  // the warning's 4 digits
   EXPECT_TRUE(j["seconds"].contains("retries"));
   EXPECT_GE(ind.min_sj, coarser_min + 0.05 - 5e-4);
@@ -510,9 +510,9 @@ void expect_not_poor_finer_where_warned(const std::string& input, const std::str
 TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
   // tests/data/block_with_thin_fin.stl (gmsh's tessellation of a 30 × 30 × 10 block with a fin
   // 0.4 thick, 26 long and 8 tall on top). In the -march=native build the default 4.14 is
-  // retried for accuracy down to 1.37, where the hexes across the fin end at 0.237 and no remedy
-  // gains 0.05; at 0.7 of that size they reach 0.314 (the previous binary wrote the 0.237 mesh).
-  // The sanitizer build's retries stop at 1.342, whose mesh has 0.262, not poor.
+  // retried for accuracy down to 1.33, where the hexes across the fin end at 0.255 (no remedy
+  // runs: they wait for 0.25); at 0.7 of that size they reach 0.310 (a binary whose trial waited
+  // for 0.25 too wrote the 0.255 mesh).
   expect_not_poor_finer_where_warned(test::source("tests/data/block_with_thin_fin.stl"), "block_with_thin_fin");
 }
 
