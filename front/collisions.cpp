@@ -127,8 +127,7 @@ std::vector<HexCollision> find_collisions(const HexMesh& mesh, std::size_t first
 #pragma omp for schedule(dynamic, 256) nowait
     for (std::size_t n = first; n < count; ++n) {
       candidates.clear();
-      // A Bbox_3 query: the tree compares plain doubles (with the Iso_cuboid_3 itself it ran the
-      // filtered predicates, and touching boxes of neighbouring hexes fell back to exact numbers).
+      // A Bbox_3 query: the type of the tree's own node boxes, compared with them directly.
       tree.all_intersected_primitives(boxes[n].box.bbox(), std::back_inserter(candidates));
       const HexPoints x = hex_points(mesh, n);
       for (int m : candidates) {

@@ -84,7 +84,6 @@ SelfCheck check_mesh(const HexMesh& mesh) {
                                 key[0], key[1], key[2], key[3]));
       ++r.interior_faces;
     } else {
-      ++r.boundary_faces;
       r.boundary.push_back(uses[i]);
       const auto& q = uses[i].oriented;
       for (int k = 0; k < 4; ++k) boundary_edges.emplace_back(q[k], q[(k + 1) % 4]);

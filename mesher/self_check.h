@@ -13,7 +13,7 @@ namespace plaster::mesher {
 struct SelfCheck {
   bool ok = true;
   std::string reason;          ///< the first failed property, when !ok
-  std::size_t interior_faces = 0, boundary_faces = 0;
+  std::size_t interior_faces = 0;
   std::vector<FaceUse> boundary;  ///< the boundary face uses, as boundary_faces(mesh) lists them
   double volume = 0;           ///< Σ hex volumes
 };

@@ -13,8 +13,26 @@ TEST(SelfCheck, AcceptsAGridAndCountsItsFaces) {
   EXPECT_TRUE(r.ok) << r.reason;
   // 3×2×2 cells: interior faces 2·2·2 + 3·1·2 + 3·2·1 = 20; boundary 2·(3·2 + 3·2 + 2·2) = 32.
   EXPECT_EQ(r.interior_faces, 20u);
-  EXPECT_EQ(r.boundary_faces, 32u);
+  ASSERT_EQ(r.boundary.size(), 32u);
   EXPECT_NEAR(r.volume, 12.0, 1e-12);
+  const std::vector<FaceUse> listed = boundary_faces(test::grid_mesh(3, 2, 2));  // the same list
+  ASSERT_EQ(listed.size(), r.boundary.size());
+  for (std::size_t i = 0; i < listed.size(); ++i) {
+    EXPECT_EQ(r.boundary[i].oriented, listed[i].oriented);
+    EXPECT_EQ(r.boundary[i].hex, listed[i].hex);
+  }
+}
+
+TEST(SelfCheck, NamesTheFirstDefectiveHexOfAMeshCheckedInParallel) {
+  // 8000 hexes, checked in parallel blocks: of two inverted hexes the first is named, whichever
+  // thread reaches it.
+  HexMesh m = test::grid_mesh(20, 20, 20);
+  for (std::size_t c : {7000u, 5000u})
+    std::swap_ranges(m.hexes[c].begin(), m.hexes[c].begin() + 4, m.hexes[c].begin() + 4);
+  const mesher::SelfCheck r = mesher::check_mesh(m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.reason.rfind("hex 5000 has a non-positive corner Jacobian", 0), 0u) << r.reason;
+  EXPECT_NEAR(mesher::check_mesh(test::grid_mesh(20, 20, 20)).volume, 8000.0, 1e-9);
 }
 
 TEST(HexFaces, BoundaryFacesOfAGridLieOnItsBox) {

@@ -75,7 +75,7 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
                        {"mean_corner_condition_before", r.condition_before_optimising}};
   j["check"] = {{"ok", r.check.ok},
                 {"interior_faces", r.check.interior_faces},
-                {"boundary_faces", r.check.boundary_faces},
+                {"boundary_faces", r.check.boundary.size()},
                 {"boundary_distance", r.boundary_distance},
                 {"boundary_distance_over_diagonal", r.boundary_distance / r.bounding_diagonal},
                 {"volume_error", mesher::volume_error(r)}};
