@@ -818,17 +818,14 @@ double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spa
 struct SurfaceProjector::Tree {
   CgalMesh mesh;
   FaceTree tree;
-  std::vector<Kernel::Triangle_3> triangles;  ///< by face index, for the kept faces' answers
   explicit Tree(const SurfaceMesh& input) : mesh(to_cgal(input)) {
     tree.insert(faces(mesh).first, faces(mesh).second, mesh);
     tree.build();
     tree.accelerate_distance_queries();  // built now, so concurrent queries only read
-    triangles.resize(mesh.number_of_faces());
-    for (CFace f : faces(mesh)) {
-      const auto h = mesh.halfedge(f);
-      triangles[f.idx()] = {mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
-                            mesh.point(mesh.target(mesh.next(h)))};
-    }
+  }
+  Kernel::Triangle_3 triangle(int face) const {
+    const auto h = mesh.halfedge(CFace(static_cast<CgalMesh::size_type>(face)));
+    return {mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h)))};
   }
 };
 
@@ -846,10 +843,10 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p, SurfaceNeighbourhood& near, 
     // The kept faces' closest point q: every face nearer p than q meets the ball B(p, |p − q|),
     // which lies in the kept ball when |p − centre| + |p − q| <= radius, so it is a kept face.
     const auto project = Kernel().construct_projected_point_3_object();
-    Point best = project(tree_->triangles[near.faces[0]], query);
+    Point best = project(tree_->triangle(near.faces[0]), query);
     double best_distance = CGAL::squared_distance(best, query);
     for (int i = 1; i < near.count; ++i) {
-      const Point q = project(tree_->triangles[near.faces[i]], query);
+      const Point q = project(tree_->triangle(near.faces[i]), query);
       if (const double d = CGAL::squared_distance(q, query); d < best_distance) best = q, best_distance = d;
     }
     if ((p - near.centre).norm() + std::sqrt(best_distance) <= near.radius) {
@@ -861,11 +858,11 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p, SurfaceNeighbourhood& near, 
                       ? tree_->tree.closest_point(query)
                       : tree_->tree.closest_point(query, Point(near.answer.x(), near.answer.y(), near.answer.z()));
   near.answer = {q.x(), q.y(), q.z()};
-  if (near.radius == -2) return near.answer;
+  if (near.crowded) return near.answer;
   // Keep the faces meeting the ball's box (a few more than the ball's own: still every face that
   // meets the ball), a quarter as far beyond the answer where too many do, none where still too many.
   const double distance = (near.answer - p).norm();
-  near.radius = -2;
+  near.radius = -1;
   for (double beyond : {reach, reach / 4}) {
     const double r = distance + beyond;
     int count = 0;
@@ -877,9 +874,10 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p, SurfaceNeighbourhood& near, 
                                            boost::make_function_output_iterator(keep));
     if (count <= SurfaceNeighbourhood::kCapacity) {
       near.centre = p, near.radius = r, near.count = count;
-      break;
+      return near.answer;
     }
   }
+  near.crowded = true;
   return near.answer;
 }
 

@@ -106,7 +106,8 @@ struct SurfaceNeighbourhood {
   static constexpr int kCapacity = 32;
   Vec3 answer = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  ///< NaN: no query yet
   Vec3 centre = Vec3::Zero();
-  double radius = -1;  ///< of the ball; < 0: no faces kept (-2: too many faces near, none are kept)
+  double radius = -1;    ///< of the ball; < 0: no faces kept
+  bool crowded = false;  ///< too many faces near: none are kept, the tree answers every query
   int count = 0;
   std::array<int, kCapacity> faces{};
 };

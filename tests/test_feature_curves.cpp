@@ -90,6 +90,7 @@ TEST(SurfaceProjector, WhereTooManyFacesAreNearNoneAreKept) {
   for (int k = 0; k < 20; ++k) {
     const Vec3 p(6 * std::cos(0.001 * k), 6 * std::sin(0.001 * k), 6);
     EXPECT_LT((input.closest_point(p, near, 0.5) - input.closest_point(p)).norm(), 1e-9) << "query " << k;
-    EXPECT_EQ(near.radius, -2);
+    EXPECT_TRUE(near.crowded);
+    EXPECT_LT(near.radius, 0);
   }
 }
