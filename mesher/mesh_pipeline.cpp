@@ -18,9 +18,10 @@
 namespace plaster::mesher {
 
 namespace {
-// A surface whose sharp features allow no minimum scaled Jacobian above this (issue 6's goal)
-// gets a warning saying which feature and where: the user's mesh will be poor there by geometry.
-constexpr double kPoorCeiling = 0.3;
+// Issue 6's goal for the minimum scaled Jacobian. A surface whose sharp features allow no more
+// gets a warning saying which feature and where (the user's mesh will be poor there by
+// geometry); a mesh below it is tried at a finer size (mesh_surface).
+constexpr double kGoalMinimum = 0.3;
 
 // The least gain of minimum scaled Jacobian that pays for the mean a remedy or two layers fewer
 // cost (remedy_poor_minimum, mesh_at_size).
@@ -242,7 +243,7 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   if (!surface.short_curve_points.empty())
     base.ceiling_without_short_curves = front::scaled_jacobian_ceiling(
         front::sharpest_followed_features(surface, curves, surface.short_curve_points));
-  if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kPoorCeiling) {
+  if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kGoalMinimum) {
     const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
     const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;
     base.warnings.push_back(fmt::format(
@@ -609,9 +610,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // Not past kFinerHexes: the finer mesh and each remedy's at its size have ≈3× the hexes, which
   // for a plate with nine Ø1 holes (472k hexes, 172 s) went past 15 minutes on two cores.
   constexpr std::size_t kFinerHexes = 250000;
-  constexpr double kFinerBelow = 0.3;  // issue 6's goal for the minimum scaled Jacobian
   if (const double poor = valid->optimisation.min_scaled_jacobian_after;
-      !options.shell_only && poor < kFinerBelow && valid->mesh.hexes.size() <= kFinerHexes &&
+      !options.shell_only && poor < kGoalMinimum && valid->mesh.hexes.size() <= kFinerHexes &&
       front::scaled_jacobian_ceiling(valid->sharpest) - poor >= kRemedyGain &&
       front::estimated_hexes(input, 0.7 * valid->size) <= static_cast<double>(options.max_hexes)) {
     const double at = valid->size;
