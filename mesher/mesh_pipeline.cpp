@@ -622,7 +622,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     double spent = 0, last_step = 0, finer_stages = 0;
     // A finer mesh refused and outside the accuracy limits is one the default size's retries
     // would have gone on from: so does the trial, once more at 0.7 of it (a chamfered block:
-    // 0.61% of the diagonal at 0.7 h; 0.350 at 0.49 h, where the retries had ended before).
+    // 0.61% of the diagonal at 0.7 h; 0.348 at 0.49 h, where the retries had ended before).
     for (double smaller = 0.7 * at;; smaller *= 0.7) {
       const auto started = std::chrono::steady_clock::now();
       MeshOptions trial = options;

@@ -108,7 +108,8 @@ double volume_error(const MeshResult& r);
 /// (MeshResult::sharpest), and last, with the layers automatic and the best so far still under
 /// 0.25, that one without layers — and the best kept if its minimum is 0.05 higher, it is
 /// no less accurate and has at most 4× the hexes (with a warning). Without a size given, a mesh
-/// of at most 250k hexes still under 0.25 after that, where its features allow 0.05 more, is made
+/// of at most 250k hexes still under 0.3 (issue 6's goal) after that, where its features allow
+/// 0.05 more, is made
 /// once more at 0.7 of its size (with the same remedies; at 0.49 where that mesh is refused and
 /// outside the accuracy limits and of at most 250k hexes, each step within 4× the hexes of the
 /// one before) and kept under the same rule. A surface whose features allow less than 0.3 gets a
