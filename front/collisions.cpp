@@ -1,4 +1,4 @@
-// Element collisions with a CGAL AABB tree over hex boxes (see collisions.h).
+// Element collisions with CGAL AABB trees over hex boxes, one per batch (see collisions.h).
 #include "front/collisions.h"
 
 #include "mesher/core/hex_element.h"
@@ -108,18 +108,34 @@ bool share_a_node(const Hex& a, const Hex& b) {
 }
 }  // namespace
 
-std::vector<HexCollision> find_collisions(const HexMesh& mesh, std::size_t first) {
-  std::vector<ElementBox> boxes;
-  boxes.reserve(mesh.hexes.size());
-  for (std::size_t c = 0; c < mesh.hexes.size(); ++c)
-    boxes.push_back({static_cast<int>(c), bounding_box(hex_points(mesh, c))});
-  Tree tree(boxes.cbegin(), boxes.cend());
-  tree.build();
+struct CollisionTrees::Batch {
+  std::size_t first = 0, end = 0;  // its hexes: mesh.hexes[first, end)
+  Tree tree;
+};
 
-  // The checked hexes in parallel (the tree only reads), each thread's pairs appended at the end
-  // and sorted: the same list whatever the thread count.
+CollisionTrees::CollisionTrees() = default;
+CollisionTrees::~CollisionTrees() = default;
+CollisionTrees::CollisionTrees(CollisionTrees&&) noexcept = default;
+CollisionTrees& CollisionTrees::operator=(CollisionTrees&&) noexcept = default;
+
+std::size_t CollisionTrees::hexes() const { return batches_.empty() ? 0 : batches_.back()->end; }
+
+std::vector<HexCollision> CollisionTrees::add_batch(const HexMesh& mesh) {
+  const std::size_t first = hexes(), count = mesh.hexes.size();
+  std::vector<ElementBox> boxes;
+  boxes.reserve(count - first);
+  for (std::size_t c = first; c < count; ++c)
+    boxes.push_back({static_cast<int>(c), bounding_box(hex_points(mesh, c))});
+  auto batch = std::make_unique<Batch>();
+  batch->first = first;
+  batch->end = count;
+  batch->tree.insert(boxes.cbegin(), boxes.cend());
+  batch->tree.build();
+  batches_.push_back(std::move(batch));
+
+  // The new hexes in parallel (the trees only read), each thread's pairs appended at the end and
+  // sorted: the same list whatever the thread count.
   std::vector<HexCollision> found;
-  const std::size_t count = mesh.hexes.size();
 #pragma omp parallel if (count >= first + 1024)
   {
     std::vector<HexCollision> mine;
@@ -127,13 +143,14 @@ std::vector<HexCollision> find_collisions(const HexMesh& mesh, std::size_t first
 #pragma omp for schedule(dynamic, 256) nowait
     for (std::size_t n = first; n < count; ++n) {
       candidates.clear();
-      // A Bbox_3 query: the type of the tree's own node boxes, compared with them directly.
-      tree.all_intersected_primitives(boxes[n].box.bbox(), std::back_inserter(candidates));
+      // A Bbox_3 query: the type of the trees' own node boxes, compared with them directly.
+      const CGAL::Bbox_3 box = boxes[n - first].box.bbox();
+      for (const auto& b : batches_) b->tree.all_intersected_primitives(box, std::back_inserter(candidates));
       const HexPoints x = hex_points(mesh, n);
       for (int m : candidates) {
-        // Each pair once: a checked hex is paired with a later checked one or any unchecked one.
+        // Each pair once: a new hex is paired with a later new one or any older one.
         const auto u = static_cast<std::size_t>(m);
-        if (u == n || (u >= first && u < n)) continue;
+        if (u >= first && u <= n) continue;
         if (share_a_node(mesh.hexes[n], mesh.hexes[u])) continue;
         if (overlap(x, hex_points(mesh, u))) mine.push_back({static_cast<int>(n), m});
       }

@@ -295,6 +295,8 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     std::string problem;         ///< why the layer is not acceptable, or empty
     std::size_t collisions = 0;  ///< its hexes overlapping others they share no node with
   };
+  // The BVH of the layers so far: each candidate is added as a batch (a refused one is the last).
+  CollisionTrees trees;
   const auto build_layer = [&](const HexMesh& before, const Front& from, double min_scaled_jacobian,
                                double min_mean_scaled_jacobian) {
     Candidate c{before, {}, {}, 0};
@@ -359,7 +361,7 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     // Element level: new hexes overlapping hexes they share no node with (another part of the
     // front, an older layer), from the BVH; the checks above see only the fronts' faces. Counted
     // for every candidate, so the report says how many pairs collided where the front stopped.
-    const std::vector<HexCollision> overlaps = find_collisions(c.mesh, before.hexes.size());
+    const std::vector<HexCollision> overlaps = trees.add_batch(c.mesh);
     c.collisions = overlaps.size();
     if (c.problem.empty() && !overlaps.empty()) {
       const Vec3 at = hex_centre(hex_points(c.mesh, overlaps[0].a));

@@ -55,7 +55,7 @@ struct Layers {
   std::size_t surface_nodes = 0;   ///< points [0, surface_nodes) lie on the prepared surface
   std::vector<char> on_feature;    ///< per surface node: 1 on a sharp feature curve (corner or mid)
   std::string stop_reason;         ///< why no further layer was added
-  std::size_t collisions = 0;      ///< overlapping hex pairs (find_collisions) in the layer that stopped the front
+  std::size_t collisions = 0;      ///< overlapping hex pairs (CollisionTrees) in the layer that stopped the front
 };
 
 /// The first k layers of `layers` (k ≤ its layer count): the mesh as if the front had stopped

@@ -1,5 +1,6 @@
 // Element collisions: none in a conforming grid; a shifted copy and a swallowed hex are found;
-// every overlap a brute-force point sampling sees among random hexes is found by the BVH.
+// every overlap a brute-force point sampling sees among random hexes is found by the BVH, and
+// the same pairs whether the hexes come in one batch or several.
 #include "front/collisions.h"
 #include "mesher/core/hex_element.h"
 #include "tests/support/random_hex.h"
@@ -30,14 +31,17 @@ HexPoints unit_cell(const Vec3& lo, double side) {
 }  // namespace
 
 TEST(Collisions, NoneInAConformingGrid) {
-  EXPECT_TRUE(front::find_collisions(test::grid_mesh(4, 4, 4), 0).empty());
+  front::CollisionTrees trees;
+  EXPECT_TRUE(trees.add_batch(test::grid_mesh(4, 4, 4)).empty());
 }
 
 TEST(Collisions, AShiftedCellOverlapsExactlyItsEightNeighbours) {
   HexMesh m = test::grid_mesh(4, 4, 4);
+  front::CollisionTrees trees;
+  ASSERT_TRUE(trees.add_batch(m).empty());
   const std::size_t first = m.hexes.size();
   add_hex(m, unit_cell(Vec3(0.5, 0.5, 0.5), 1.0));  // [0.5, 1.5]³ straddles cells 0–1 on each axis
-  const auto found = front::find_collisions(m, first);
+  const auto found = trees.add_batch(m);
   std::set<int> hit;
   for (const auto& c : found) {
     EXPECT_EQ(c.a, static_cast<int>(first));
@@ -52,9 +56,10 @@ TEST(Collisions, AShiftedCellOverlapsExactlyItsEightNeighbours) {
 
 TEST(Collisions, AHexSwallowedWholeIsFound) {
   HexMesh m = test::grid_mesh(3, 3, 3);
-  const std::size_t first = m.hexes.size();
+  front::CollisionTrees trees;
+  ASSERT_TRUE(trees.add_batch(m).empty());
   add_hex(m, unit_cell(Vec3(1.4, 1.4, 1.4), 0.2));  // inside cell (1, 1, 1), touching none of its faces
-  const auto found = front::find_collisions(m, first);
+  const auto found = trees.add_batch(m);
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(hex_centre(hex_points(m, found[0].b)), Vec3(1.5, 1.5, 1.5));
 }
@@ -69,7 +74,9 @@ TEST(Collisions, FindsEveryOverlapThatPointSamplingSees) {
     x.colwise() += shift;
     add_hex(m, x);
   }
-  const auto found = front::find_collisions(m, 0);
+  front::CollisionTrees trees;
+  const auto found = trees.add_batch(m);
+  EXPECT_EQ(trees.hexes(), m.hexes.size());
   std::set<std::pair<int, int>> pairs;
   for (const auto& c : found) pairs.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
   EXPECT_EQ(pairs.size(), found.size()) << "a pair reported twice";
@@ -91,4 +98,38 @@ TEST(Collisions, FindsEveryOverlapThatPointSamplingSees) {
       EXPECT_TRUE(pairs.count({a, b})) << a << " " << b;
     }
   EXPECT_GT(sampled, 5u);  // the scatter is dense enough to test something
+}
+
+TEST(Collisions, BatchesFindTheSamePairsAsOneTree) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> where(0.0, 5.0);
+  HexMesh all;
+  for (int i = 0; i < 90; ++i) {
+    HexPoints x = test::random_valid_hex(rng, 0.2);
+    x.colwise() += Vec3(where(rng), where(rng), where(rng)) - hex_centre(x);
+    add_hex(all, x);
+  }
+  front::CollisionTrees one;
+  const auto expected = one.add_batch(all);
+  ASSERT_GT(expected.size(), 10u);
+  // The same hexes in batches of 40, 1 and 49, the mesh growing as a front's does.
+  front::CollisionTrees batches;
+  HexMesh growing{all.points, {}};
+  std::vector<front::HexCollision> found;
+  for (std::size_t end : {40u, 41u, 90u}) {
+    growing.hexes.assign(all.hexes.begin(), all.hexes.begin() + static_cast<std::ptrdiff_t>(end));
+    const std::size_t first = batches.hexes();
+    for (const auto& c : batches.add_batch(growing)) {
+      EXPECT_GE(c.a, static_cast<int>(first));  // `a` is from the batch just added
+      EXPECT_LT(c.a, static_cast<int>(end));
+      found.push_back(c);
+    }
+    EXPECT_EQ(batches.hexes(), end);
+  }
+  // One tree pairs a with a later b; batches pair the newer hex (a) with an older one.
+  std::set<std::pair<int, int>> want, got;
+  for (const auto& c : expected) want.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  for (const auto& c : found) got.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  EXPECT_EQ(got.size(), found.size()) << "a pair reported twice";
+  EXPECT_EQ(got, want);
 }
