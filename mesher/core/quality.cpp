@@ -80,6 +80,7 @@ HexQualityArrays hex_quality_arrays(const HexMesh& mesh) {
   HexQualityArrays q;
   q.scaled_jacobian.resize(mesh.hexes.size());
   q.condition.resize(mesh.hexes.size());
+#pragma omp parallel for if (mesh.hexes.size() > 4096)
   for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
     const HexPoints x = hex_points(mesh, c);
     q.scaled_jacobian[c] = hex_scaled_jacobian(x);
