@@ -17,7 +17,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <numeric>
 
 namespace plaster::front {
@@ -63,7 +62,7 @@ namespace {
 // each belongs to.
 struct CornerFans {
   std::vector<int> nodes;                                   // distinct corner node ids
-  std::map<int, std::size_t> index;                         // node id → position in `nodes`
+  std::vector<int> index;  // node id → position in `nodes` (−1: not a corner node)
   std::vector<std::vector<std::pair<int, int>>> incidences; // per node: (patch, local corner)
   std::vector<std::vector<int>> sector;                     // per node, per incidence: sector id
   std::vector<int> sectors;                                 // per node: number of sectors
@@ -78,44 +77,56 @@ std::size_t root(std::vector<std::size_t>& parent, std::size_t i) {
 
 CornerFans corner_fans(const Front& f) {
   CornerFans c;
+  int last = -1;
+  for (const auto& corners : f.corners) last = std::max({last, corners[0], corners[1], corners[2]});
+  c.index.assign(static_cast<std::size_t>(last) + 1, -1);
   for (std::size_t t = 0; t < f.corners.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       const int v = f.corners[t][k];
-      auto [it, inserted] = c.index.try_emplace(v, c.nodes.size());
-      if (inserted) {
+      if (c.index[v] < 0) {
+        c.index[v] = static_cast<int>(c.nodes.size());
         c.nodes.push_back(v);
         c.incidences.emplace_back();
         c.neighbours.emplace_back();
         c.feature_neighbours.emplace_back();
       }
-      c.incidences[it->second].emplace_back(static_cast<int>(t), k);
+      const int i = c.index[v];
+      c.incidences[i].emplace_back(static_cast<int>(t), k);
       for (int e : {k, (k + 2) % 3}) {  // the patch's two edges at this corner
         const int j = f.corners[t][e == k ? (k + 1) % 3 : (k + 2) % 3];
-        for (auto* list : {&c.neighbours[it->second], f.feature[t][e] ? &c.feature_neighbours[it->second] : nullptr})
+        for (auto* list : {&c.neighbours[i], f.feature[t][e] ? &c.feature_neighbours[i] : nullptr})
           if (list && std::find(list->begin(), list->end(), j) == list->end()) list->push_back(j);
       }
     }
   c.sector.resize(c.nodes.size());
   c.sectors.resize(c.nodes.size());
+  std::vector<std::pair<int, std::size_t>> edge_ends;  // (other end of a non-feature edge, incidence)
+  std::vector<std::size_t> parent;
+  std::vector<int> id;
   for (std::size_t i = 0; i < c.nodes.size(); ++i) {
     const auto& inc = c.incidences[i];
     // Two patches at this node are in one sector when they share a non-feature edge at it.
-    std::map<int, std::vector<std::size_t>> by_edge_end;  // other end of a non-feature edge → incidences
+    edge_ends.clear();
     for (std::size_t j = 0; j < inc.size(); ++j) {
       const auto [t, k] = inc[j];
-      if (!f.feature[t][k]) by_edge_end[f.corners[t][(k + 1) % 3]].push_back(j);
-      if (!f.feature[t][(k + 2) % 3]) by_edge_end[f.corners[t][(k + 2) % 3]].push_back(j);
+      if (!f.feature[t][k]) edge_ends.emplace_back(f.corners[t][(k + 1) % 3], j);
+      if (!f.feature[t][(k + 2) % 3]) edge_ends.emplace_back(f.corners[t][(k + 2) % 3], j);
     }
-    std::vector<std::size_t> parent(inc.size());
+    std::sort(edge_ends.begin(), edge_ends.end());
+    parent.resize(inc.size());
     std::iota(parent.begin(), parent.end(), 0);
-    for (const auto& [end, js] : by_edge_end)
-      for (std::size_t j = 1; j < js.size(); ++j) parent[root(parent, js[j])] = root(parent, js[0]);
-    std::map<std::size_t, int> id;
+    for (std::size_t e = 1; e < edge_ends.size(); ++e)
+      if (edge_ends[e].first == edge_ends[e - 1].first)
+        parent[root(parent, edge_ends[e].second)] = root(parent, edge_ends[e - 1].second);
+    // Sectors numbered in the order of their first incidence.
+    id.assign(inc.size(), -1);
+    int sectors = 0;
     for (std::size_t j = 0; j < inc.size(); ++j) {
-      const auto [it, inserted] = id.try_emplace(root(parent, j), static_cast<int>(id.size()));
-      c.sector[i].push_back(it->second);
+      int& sector = id[root(parent, j)];
+      if (sector < 0) sector = sectors++;
+      c.sector[i].push_back(sector);
     }
-    c.sectors[i] = static_cast<int>(id.size());
+    c.sectors[i] = sectors;
   }
   return c;
 }
@@ -167,7 +178,7 @@ void relax_tangentially(const CornerFans& fans, const std::vector<Vec3>& points,
         const int row = first[i] + static_cast<int>(a);
         entries.emplace_back(row, row, static_cast<double>(around.size()) + kSpring);
         for (int v : around) {
-          const std::size_t j = fans.index.at(v);
+          const auto j = static_cast<std::size_t>(fans.index[v]);
           rhs[row] += basis[i][a].dot(c[j] - c[i]);
           for (std::size_t b = 0; b < basis[j].size(); ++b)
             entries.emplace_back(row, first[j] + static_cast<int>(b), -basis[i][a].dot(basis[j][b]));
@@ -226,7 +237,7 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
   std::vector<double> thickness(n);
   for (std::size_t i = 0; i < n; ++i) {
     double s = 0;
-    for (int j : fans.neighbours[i]) s += length[fans.index.at(j)];
+    for (int j : fans.neighbours[i]) s += length[fans.index[j]];
     thickness[i] = options.thickness_ratio * 0.5 * (length[i] + s / fans.neighbours[i].size());
   }
   std::vector<Vec3> moved(n);
@@ -234,27 +245,31 @@ Front advance_layer(const Front& front, std::vector<Vec3>& points, std::vector<H
   relax_tangentially(fans, points, normal, moved);
 
   Front inner = front;
-  std::map<int, int> new_id;  // old front node → its offset node
+  std::vector<int> new_id(points.size(), -1);  // old front node → its offset node
   for (std::size_t i = 0; i < n; ++i) {
     new_id[fans.nodes[i]] = static_cast<int>(points.size());
     points.push_back(moved[i]);
   }
+  const auto moved_corner = [&](int v) { return moved[fans.index[v]]; };
   for (std::size_t t = 0; t < front.corners.size(); ++t) {
     const auto& c = front.corners[t];
     for (int k = 0; k < 3; ++k) {
-      inner.corners[t][k] = new_id.at(c[k]);
-      const auto [it, inserted] = new_id.try_emplace(front.mids[t][k], static_cast<int>(points.size()));
-      if (inserted) points.push_back(0.5 * (moved[fans.index.at(c[k])] + moved[fans.index.at(c[(k + 1) % 3])]));
-      inner.mids[t][k] = it->second;
+      inner.corners[t][k] = new_id[c[k]];
+      int& mid = new_id[front.mids[t][k]];
+      if (mid < 0) {
+        mid = static_cast<int>(points.size());
+        points.push_back(0.5 * (moved_corner(c[k]) + moved_corner(c[(k + 1) % 3])));
+      }
+      inner.mids[t][k] = mid;
     }
     inner.centres[t] = static_cast<int>(points.size());
     new_id[front.centres[t]] = inner.centres[t];
-    points.push_back((moved[fans.index.at(c[0])] + moved[fans.index.at(c[1])] + moved[fans.index.at(c[2])]) / 3.0);
+    points.push_back((moved_corner(c[0]) + moved_corner(c[1]) + moved_corner(c[2])) / 3.0);
     // One hex per quad; the quad's outward normal points away from the new layer, so its
     // reversed order is the VTK bottom face and the offset quad the top.
     for (int k = 0; k < 3; ++k) {
       const std::array<int, 4> q = {c[k], front.mids[t][k], front.centres[t], front.mids[t][(k + 2) % 3]};
-      hexes.push_back({q[0], q[3], q[2], q[1], new_id.at(q[0]), new_id.at(q[3]), new_id.at(q[2]), new_id.at(q[1])});
+      hexes.push_back({q[0], q[3], q[2], q[1], new_id[q[0]], new_id[q[3]], new_id[q[2]], new_id[q[1]]});
     }
   }
   return inner;
