@@ -604,9 +604,10 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // their default h 15 on a part 20 thick, reach 0.337 at 0.49 h (0.2 → 1.3 s), while the trial
   // cost two at 0.276 and 0.293 2–5 s for nothing. Details narrower than h
   // (chamfers, thin walls, a gap between holes) need a smaller h more than any remedy at this
-  // one: on unseen parts, a cooker's top 0.030 → 0.210, a pipe 0.248 → 0.348, a bracket's
-  // chamfers 0.218 → 0.339, an opened microwave 0.173 → 0.282; a propeller's blades, a ring
-  // with a post and a knife edge stayed as they were (≈3× the hexes, and time, where it runs).
+  // one: on unseen parts, a cooker's top 0.030 → 0.294 (0.210 at 0.7 h), a pipe 0.248 → 0.348,
+  // a bracket's chamfers 0.218 → 0.339, an opened microwave 0.173 → 0.350 (0.268 at 0.7 h); a
+  // propeller's blades, a ring with a post and a knife edge stayed as they were (≈3× the hexes,
+  // and time, where it runs).
   // Not past kFinerHexes: the finer mesh and each remedy's at its size have ≈3× the hexes, which
   // for a plate with nine Ø1 holes (472k hexes, 172 s) went past 15 minutes on two cores.
   constexpr std::size_t kFinerHexes = 250000;
@@ -615,46 +616,60 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       front::scaled_jacobian_ceiling(valid->sharpest) - poor >= kRemedyGain &&
       front::estimated_hexes(input, 0.7 * valid->size) <= static_cast<double>(options.max_hexes)) {
     const double at = valid->size;
-    const Accuracy bound = no_less_accurate_than(*valid);
-    std::optional<MeshResult> finer;
-    // Seconds of every step, and of the last one: all of it, and its stages alone (its remedies
+    // The mesh to beat: the coarser one, then the finer mesh last kept.
+    double so_far = poor;
+    Accuracy bound = no_less_accurate_than(*valid);
+    std::optional<MeshResult> finer, kept;
+    // Seconds of every step, and of the kept one: all of it, and its stages alone (its remedies
     // are in its own seconds, as the "remedies" stage).
-    double spent = 0, last_step = 0, finer_stages = 0;
+    double spent = 0, kept_step = 0, kept_stages = 0;
     // A finer mesh refused and outside the accuracy limits is one the default size's retries
     // would have gone on from: so does the trial, once more at 0.7 of it (a chamfered block:
-    // 0.61% of the diagonal at 0.7 h; 0.348 at 0.49 h, where the retries had ended before).
+    // 0.61% of the diagonal at 0.7 h; 0.348 at 0.49 h, where the retries had ended before). So
+    // does a finer mesh kept but still below the goal (an opened microwave's sheet walls: 0.173
+    // at h 2.48, 0.268 at 0.7 of it, 0.350 at 0.49).
     for (double smaller = 0.7 * at;; smaller *= 0.7) {
       const auto started = std::chrono::steady_clock::now();
       MeshOptions trial = options;
-      trial.max_hexes = replacement_hex_cap(options, finer ? *finer : *valid);
+      trial.max_hexes = replacement_hex_cap(options, finer ? *finer : kept ? *kept : *valid);
       finer.reset();
+      double stages = 0;
       try {
         MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
-        finer_stages = seconds_since(started);
+        stages = seconds_since(started);
         finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
       } catch (const MeshingFailure&) {  // no valid mesh at that size
       } catch (const InputError&) {     // more hexes than that bound
       }
-      last_step = seconds_since(started);
-      spent += last_step;
+      const double step = seconds_since(started);
+      spent += step;
+      const bool keep = finer && worth_keeping(*finer, so_far, bound);
+      if (keep) {
+        kept = std::move(finer);
+        finer.reset();
+        so_far = kept->optimisation.min_scaled_jacobian_after;
+        bound = no_less_accurate_than(*kept);
+        kept_step = step, kept_stages = stages;
+      }
+      const MeshResult* made = keep ? &*kept : finer ? &*finer : nullptr;
       // The second step starts from a mesh as small as the first did (kFinerHexes).
-      if (!finer || worth_keeping(*finer, poor, bound) || within(accuracy(*finer), kAccuracyLimit) ||
-          smaller < 0.6 * at || finer->mesh.hexes.size() > kFinerHexes ||
+      if (!made || (keep ? so_far >= kGoalMinimum : within(accuracy(*finer), kAccuracyLimit)) ||
+          smaller < 0.6 * at || made->mesh.hexes.size() > kFinerHexes ||
           front::estimated_hexes(input, 0.7 * smaller) > static_cast<double>(options.max_hexes))
         break;
     }
-    if (finer && worth_keeping(*finer, poor, bound)) {
-      // The coarser mesh's time (its stages and its remedies) and the steps before count as retries.
+    if (kept) {
+      // The coarser mesh's time (its stages and its remedies) and the other steps count as retries.
       for (const StageSeconds& stage : valid->seconds)
         if (stage.stage == "remedies") tried_seconds += stage.seconds;
-      tried_seconds += spent - last_step + finer_stages;
-      valid_seconds = finer_stages;
+      tried_seconds += spent - kept_step + kept_stages;
+      valid_seconds = kept_stages;
       const std::string why = fmt::format("its minimum scaled Jacobian was {:.3f}", poor);
       if (first_reason.empty()) first_reason = why;
       else
-        finer->warnings.insert(finer->warnings.begin(), fmt::format("{}: at size {:.4g} {}, so {:.2g} of it was used",
-                                                                    name, at, why, finer->size / at));
-      valid = std::move(finer);
+        kept->warnings.insert(kept->warnings.begin(), fmt::format("{}: at size {:.4g} {}, so {:.2g} of it was used",
+                                                                  name, at, why, kept->size / at));
+      valid = std::move(kept);
     } else {
       tried_seconds += spent;
     }

@@ -111,8 +111,9 @@ double volume_error(const MeshResult& r);
 /// of at most 250k hexes still under 0.3 (issue 6's goal) after that, where its features allow
 /// 0.05 more, is made
 /// once more at 0.7 of its size (with the same remedies; at 0.49 where that mesh is refused and
-/// outside the accuracy limits and of at most 250k hexes, each step within 4× the hexes of the
-/// one before) and kept under the same rule. A surface whose features allow less than 0.3 gets a
+/// outside the accuracy limits, or kept and still under 0.3, and of at most 250k hexes, each
+/// step within 4× the hexes of the one before) and kept under the same rule (0.49's against
+/// 0.7's where that was kept). A surface whose features allow less than 0.3 gets a
 /// warning naming the sharpest.
 /// `progress(stage, fraction)` is called as each stage starts (fraction 0) and, in the stages that
 /// iterate (optimise), as they go with the fraction of the stage done.

@@ -525,6 +525,30 @@ TEST(MeshCommand, AFinerSizeOutsideTheAccuracyLimitsGoesOnePastIt) {
   expect_not_poor_finer_where_warned(test::source("tests/data/block_chamfered_0.8_ascii.stl"), "block_chamfered_ascii");
 }
 
+TEST(MeshCommand, AFinerSizeKeptButStillPoorGoesOnePastIt) {
+  // tests/data/block_with_fin_0.45.stl (gmsh's tessellation of a 12 × 12 × 3 block with a fin
+  // 0.45 thick, 10 long and 3 tall on top). In the -march=native build the default 1.70 ends at
+  // 0.193 across the fin, 0.7 of it at 0.250 — kept (0.05 higher) but below issue 6's 0.3 — and
+  // 0.49 of it (0.833) at 0.350 (a binary that stopped at the first kept size wrote 0.250).
+  const std::string input = test::source("tests/data/block_with_fin_0.45.stl");
+  const auto [r, out, j] = run_mesh(input, "-q", "block_with_fin");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  expect_follows_input(ind, io::read_surface(input));
+  std::smatch m;
+  const std::string warnings = j["warnings"].dump();
+  ASSERT_TRUE(std::regex_search(warnings, m, std::regex("meshed at size ([0-9.]+): the default size ([0-9.]+) was too "
+                                                        "coarse \\(its minimum scaled Jacobian was ([0-9.]+)\\)")))
+      << warnings;
+  const double size = std::stod(m[1]), first = std::stod(m[2]), first_min = std::stod(m[3]);
+  EXPECT_LT(first_min, 0.3);
+  EXPECT_NEAR(size, 0.49 * first, 0.49 * 5e-4 * first);  // two steps of 0.7, to the warning's 4 digits
+  EXPECT_NEAR(j["size"].get<double>(), size, 5e-4 * size);
+  EXPECT_TRUE(j["seconds"].contains("retries"));
+  EXPECT_GT(ind.min_sj, 0.3);
+}
+
 TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
   // The optimiser slides feature nodes along the input's feature curves: on the L-bracket's
   // straight edges every boundary node near one (within 0.05 h) must still lie on it.
