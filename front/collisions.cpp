@@ -109,14 +109,12 @@ bool share_a_node(const Hex& a, const Hex& b) {
 }  // namespace
 
 struct CollisionTrees::Batch {
-  std::size_t first = 0, end = 0;  // its hexes: mesh.hexes[first, end)
+  std::size_t end = 0;  // one past its last hex (it starts where the batch before it ends)
   Tree tree;
 };
 
 CollisionTrees::CollisionTrees() = default;
 CollisionTrees::~CollisionTrees() = default;
-CollisionTrees::CollisionTrees(CollisionTrees&&) noexcept = default;
-CollisionTrees& CollisionTrees::operator=(CollisionTrees&&) noexcept = default;
 
 std::size_t CollisionTrees::hexes() const { return batches_.empty() ? 0 : batches_.back()->end; }
 
@@ -127,7 +125,6 @@ std::vector<HexCollision> CollisionTrees::add_batch(const HexMesh& mesh) {
   for (std::size_t c = first; c < count; ++c)
     boxes.push_back({static_cast<int>(c), bounding_box(hex_points(mesh, c))});
   auto batch = std::make_unique<Batch>();
-  batch->first = first;
   batch->end = count;
   batch->tree.insert(boxes.cbegin(), boxes.cend());
   batch->tree.build();

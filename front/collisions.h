@@ -23,8 +23,6 @@ class CollisionTrees {
  public:
   CollisionTrees();
   ~CollisionTrees();
-  CollisionTrees(CollisionTrees&&) noexcept;
-  CollisionTrees& operator=(CollisionTrees&&) noexcept;
 
   /// Adds mesh.hexes[hexes(), end) as the next batch and returns the pairs of hexes that overlap,
   /// `a` from the batch and `b` from it or an earlier one, each pair once, in order of `a`, then

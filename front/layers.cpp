@@ -62,7 +62,7 @@ namespace {
 // each belongs to.
 struct CornerFans {
   std::vector<int> nodes;                                   // distinct corner node ids
-  std::vector<int> index;  // node id → position in `nodes` (−1: not a corner node)
+  std::vector<int> index;                                   // node id → position in `nodes`, or −1
   std::vector<std::vector<std::pair<int, int>>> incidences; // per node: (patch, local corner)
   std::vector<std::vector<int>> sector;                     // per node, per incidence: sector id
   std::vector<int> sectors;                                 // per node: number of sectors
