@@ -23,6 +23,27 @@ void add_hex(HexMesh& m, const HexPoints& x) {
   m.hexes.push_back(h);
 }
 
+// `count` random valid hexes (test::random_valid_hex), each with its own nodes, their centres
+// scattered uniformly over [0, extent]³.
+HexMesh scattered_hexes(unsigned seed, int count, double extent) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> where(0.0, extent);
+  HexMesh m;
+  for (int i = 0; i < count; ++i) {
+    HexPoints x = test::random_valid_hex(rng, 0.2);
+    x.colwise() += Vec3(where(rng), where(rng), where(rng)) - hex_centre(x);
+    add_hex(m, x);
+  }
+  return m;
+}
+
+// The pairs as (smaller, larger) hex index.
+std::set<std::pair<int, int>> unordered_pairs(const std::vector<front::HexCollision>& found) {
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& c : found) pairs.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  return pairs;
+}
+
 HexPoints unit_cell(const Vec3& lo, double side) {
   HexPoints x;
   for (int i = 0; i < 8; ++i) x.col(i) = lo + side * 0.5 * (kHexNodeLocal[i] + Vec3::Ones());
@@ -65,20 +86,11 @@ TEST(Collisions, AHexSwallowedWholeIsFound) {
 }
 
 TEST(Collisions, FindsEveryOverlapThatPointSamplingSees) {
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> where(0.0, 6.0);
-  HexMesh m;
-  for (int i = 0; i < 60; ++i) {
-    HexPoints x = test::random_valid_hex(rng, 0.2);
-    const Vec3 shift = Vec3(where(rng), where(rng), where(rng)) - hex_centre(x);
-    x.colwise() += shift;
-    add_hex(m, x);
-  }
+  const HexMesh m = scattered_hexes(13, 60, 6.0);
   front::CollisionTrees trees;
   const auto found = trees.add_batch(m);
   EXPECT_EQ(trees.hexes(), m.hexes.size());
-  std::set<std::pair<int, int>> pairs;
-  for (const auto& c : found) pairs.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  const std::set<std::pair<int, int>> pairs = unordered_pairs(found);
   EXPECT_EQ(pairs.size(), found.size()) << "a pair reported twice";
   // Brute force: a grid of interior points of one hex found inside the other.
   std::size_t sampled = 0;
@@ -101,14 +113,7 @@ TEST(Collisions, FindsEveryOverlapThatPointSamplingSees) {
 }
 
 TEST(Collisions, BatchesFindTheSamePairsAsOneTree) {
-  std::mt19937 rng(29);
-  std::uniform_real_distribution<double> where(0.0, 5.0);
-  HexMesh all;
-  for (int i = 0; i < 90; ++i) {
-    HexPoints x = test::random_valid_hex(rng, 0.2);
-    x.colwise() += Vec3(where(rng), where(rng), where(rng)) - hex_centre(x);
-    add_hex(all, x);
-  }
+  const HexMesh all = scattered_hexes(29, 90, 5.0);
   front::CollisionTrees one;
   const auto expected = one.add_batch(all);
   ASSERT_GT(expected.size(), 10u);
@@ -127,9 +132,7 @@ TEST(Collisions, BatchesFindTheSamePairsAsOneTree) {
     EXPECT_EQ(batches.hexes(), end);
   }
   // One tree pairs a with a later b; batches pair the newer hex (a) with an older one.
-  std::set<std::pair<int, int>> want, got;
-  for (const auto& c : expected) want.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
-  for (const auto& c : found) got.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
+  const std::set<std::pair<int, int>> got = unordered_pairs(found);
   EXPECT_EQ(got.size(), found.size()) << "a pair reported twice";
-  EXPECT_EQ(got, want);
+  EXPECT_EQ(got, unordered_pairs(expected));
 }
