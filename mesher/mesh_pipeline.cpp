@@ -616,10 +616,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       front::scaled_jacobian_ceiling(valid->sharpest) - poor >= kRemedyGain &&
       front::estimated_hexes(input, 0.7 * valid->size) <= static_cast<double>(options.max_hexes)) {
     const double at = valid->size;
-    // The mesh to beat: the coarser one, then the finer mesh last kept.
-    double so_far = poor;
-    Accuracy bound = no_less_accurate_than(*valid);
-    std::optional<MeshResult> finer, kept;
+    std::optional<MeshResult> finer, kept;  // the last step's mesh, refused; the finer mesh kept
     // Seconds of every step, and of the kept one: all of it, and its stages alone (its remedies
     // are in its own seconds, as the "remedies" stage).
     double spent = 0, kept_step = 0, kept_stages = 0;
@@ -643,18 +640,21 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       }
       const double step = seconds_since(started);
       spent += step;
-      const bool keep = finer && worth_keeping(*finer, so_far, bound);
+      // Against the coarser mesh, or the finer one kept at the step before.
+      const MeshResult& to_beat = kept ? *kept : *valid;
+      const bool keep = finer && worth_keeping(*finer, to_beat.optimisation.min_scaled_jacobian_after,
+                                               no_less_accurate_than(to_beat));
       if (keep) {
         kept = std::move(finer);
         finer.reset();
-        so_far = kept->optimisation.min_scaled_jacobian_after;
-        bound = no_less_accurate_than(*kept);
         kept_step = step, kept_stages = stages;
       }
-      const MeshResult* made = keep ? &*kept : finer ? &*finer : nullptr;
+      const MeshResult* latest = keep ? &*kept : finer ? &*finer : nullptr;
       // The second step starts from a mesh as small as the first did (kFinerHexes).
-      if (!made || (keep ? so_far >= kGoalMinimum : within(accuracy(*finer), kAccuracyLimit)) ||
-          smaller < 0.6 * at || made->mesh.hexes.size() > kFinerHexes ||
+      if (!latest ||
+          (keep ? kept->optimisation.min_scaled_jacobian_after >= kGoalMinimum
+                : within(accuracy(*finer), kAccuracyLimit)) ||
+          smaller < 0.6 * at || latest->mesh.hexes.size() > kFinerHexes ||
           front::estimated_hexes(input, 0.7 * smaller) > static_cast<double>(options.max_hexes))
         break;
     }
