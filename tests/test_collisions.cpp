@@ -131,6 +131,8 @@ TEST(Collisions, BatchesFindTheSamePairsAsOneTree) {
     }
     EXPECT_EQ(batches.hexes(), end);
   }
+  EXPECT_TRUE(batches.add_batch(growing).empty());  // a batch of no hexes: an empty tree, no pairs
+  EXPECT_EQ(batches.hexes(), all.hexes.size());
   // One tree pairs a with a later b; batches pair the newer hex (a) with an older one.
   const std::set<std::pair<int, int>> got = unordered_pairs(found);
   EXPECT_EQ(got.size(), found.size()) << "a pair reported twice";
