@@ -486,6 +486,17 @@ TEST(MeshCommand, TwoLayersFewerAreKeptPastOneThatDidNotHelpWhenTheyGainMore) {
 // finer size was used (0.7 or 0.49 of a coarser one), the size and minimum it states are checked
 // against the mesh written, and the mesh must reach 0.3.
 namespace {
+// A mesh (report `j`, re-read `ind`) the finer-size trial made at `factor` of a size `coarser`
+// whose mesh had minimum `coarser_min`.
+void expect_kept_finer_mesh(const nlohmann::json& j, const Independent& ind, double coarser, double coarser_min,
+                            double factor) {
+  EXPECT_LT(coarser_min, 0.3);  // the trial waits for less than issue 6's goal
+  EXPECT_NEAR(j["size"].get<double>(), factor * coarser, factor * 5e-4 * coarser);  // the warning's 4 digits
+  EXPECT_TRUE(j["seconds"].contains("retries"));
+  EXPECT_GE(ind.min_sj, coarser_min + 0.05 - 5e-4);
+  EXPECT_GT(ind.min_sj, 0.3);
+}
+
 void expect_not_poor_finer_where_warned(const std::string& input, const std::string& name) {
   const auto [r, out, j] = run_mesh(input, "-q", name);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -498,12 +509,7 @@ void expect_not_poor_finer_where_warned(const std::string& input, const std::str
   if (!std::regex_search(warnings, m, std::regex("at size ([0-9.]+) its minimum scaled Jacobian was ([0-9.]+), "
                                                  "so (0.7|0.49) of it was used")))
     return;
-  const double coarser = std::stod(m[1]), coarser_min = std::stod(m[2]), factor = std::stod(m[3]);
-  EXPECT_LT(coarser_min, 0.3);  // the trial waits for less than issue 6's goal
-  EXPECT_NEAR(j["size"].get<double>(), factor * coarser, factor * 5e-4 * coarser);  // the warning's 4 digits
-  EXPECT_TRUE(j["seconds"].contains("retries"));
-  EXPECT_GE(ind.min_sj, coarser_min + 0.05 - 5e-4);
-  EXPECT_GT(ind.min_sj, 0.3);
+  expect_kept_finer_mesh(j, ind, std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
 }
 }  // namespace
 
@@ -519,9 +525,11 @@ TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
 TEST(MeshCommand, AFinerSizeOutsideTheAccuracyLimitsGoesOnePastIt) {
   // tests/data/block_chamfered_0.8_ascii.stl (gmsh's ASCII tessellation, full precision, of
   // tests/bench/cad_parts/block_chamfer_0.8.geo: 50 × 30 × 12, every edge chamfered 0.8). In the
-  // -march=native build the default 3.96 is within the accuracy limits (0.44% of the diagonal)
-  // with one layer at 0.212; at 0.7 of it the mesh is 0.61% off and refused as less accurate,
-  // and at 0.49 of it (1.94) it reaches 0.348 (the previous binary wrote the 0.212 mesh).
+  // -march=native build of b126089 the default 3.96 was within the accuracy limits (0.44% of the
+  // diagonal) with one layer at 0.212; at 0.7 of it the mesh was 0.61% off and refused as less
+  // accurate, and at 0.49 of it (1.94) it reached 0.348. At 0252885 the default mesh is 0.51%
+  // off (the last bits moved since), so the default size's own retries reach 1.94 (0.348) and the
+  // trial does not run: the helper then finds no trial warning and checks the mesh only.
   expect_not_poor_finer_where_warned(test::source("tests/data/block_chamfered_0.8_ascii.stl"), "block_chamfered_ascii");
 }
 
@@ -542,11 +550,9 @@ TEST(MeshCommand, AFinerSizeKeptButStillPoorGoesOnePastIt) {
                                                         "coarse \\(its minimum scaled Jacobian was ([0-9.]+)\\)")))
       << warnings;
   const double size = std::stod(m[1]), first = std::stod(m[2]), first_min = std::stod(m[3]);
-  EXPECT_LT(first_min, 0.3);
   EXPECT_NEAR(size, 0.49 * first, 0.49 * 5e-4 * first);  // two steps of 0.7, to the warning's 4 digits
   EXPECT_NEAR(j["size"].get<double>(), size, 5e-4 * size);
-  EXPECT_TRUE(j["seconds"].contains("retries"));
-  EXPECT_GT(ind.min_sj, 0.3);
+  expect_kept_finer_mesh(j, ind, first, first_min, 0.49);
 }
 
 TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
