@@ -621,8 +621,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     // are in its own seconds, as the "remedies" stage).
     double spent = 0, kept_step = 0, kept_stages = 0;
     // A finer mesh refused and outside the accuracy limits is one the default size's retries
-    // would have gone on from: so does the trial, once more at 0.7 of it (a chamfered block:
-    // 0.61% of the diagonal at 0.7 h; 0.348 at 0.49 h, where the retries had ended before). So
+    // would have gone on from: so does the trial, once more at 0.7 of it (OpenCASCADE's sample
+    // bar: 0.284 at h, 0.350 but 0.79% of the diagonal off at 0.7 h, 0.337 at 0.49 h). So
     // does a finer mesh kept but still below the goal (an opened microwave's sheet walls: 0.173
     // at h 2.48, 0.268 at 0.7 of it, 0.350 at 0.49).
     for (double smaller = 0.7 * at;; smaller *= 0.7) {

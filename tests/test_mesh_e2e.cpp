@@ -511,6 +511,34 @@ void expect_not_poor_finer_where_warned(const std::string& input, const std::str
     return;
   expect_kept_finer_mesh(j, ind, std::stod(m[1]), std::stod(m[2]), std::stod(m[3]));
 }
+
+// The finer-size trial on a part whose default size meshes within the accuracy limits but below
+// 0.3 and whose trial goes two steps: runs `plaster mesh` on `input` without --size, checks that
+// the mesh kept is at 0.49 of the default size and reaches 0.3, and returns the report of a run
+// at the trial's first step, 0.7 of the default size (for the test to check why the trial went
+// on past it).
+nlohmann::json expect_kept_two_steps_finer(const std::string& input, const std::string& name) {
+  const auto [r, out, j] = run_mesh(input, "-q", name);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  expect_follows_input(ind, io::read_surface(input));
+  std::smatch m;
+  const std::string warnings = j["warnings"].dump();
+  EXPECT_TRUE(std::regex_search(warnings, m, std::regex("meshed at size ([0-9.]+): the default size ([0-9.]+) was too "
+                                                        "coarse \\(its minimum scaled Jacobian was ([0-9.]+)\\)")))
+      << warnings;
+  if (m.empty()) return {};
+  const double size = std::stod(m[1]), first = std::stod(m[2]), first_min = std::stod(m[3]);
+  EXPECT_NEAR(size, 0.49 * first, 0.49 * 5e-4 * first);  // two steps of 0.7, to the warning's 4 digits
+  EXPECT_NEAR(j["size"].get<double>(), size, 5e-4 * size);
+  expect_kept_finer_mesh(j, ind, first, first_min, 0.49);
+  // The first step's size from the kept one's, in full: the trial multiplied by 0.7 twice.
+  const auto [r7, out7, j7] =
+      run_mesh(input, fmt::format("--size {} -q", j["size"].get<double>() / 0.7), name + "_first_step");
+  EXPECT_EQ(r7.exit_code, 0) << r7.err;
+  return j7;
+}
 }  // namespace
 
 TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
@@ -523,14 +551,17 @@ TEST(MeshCommand, APartStillPoorAfterTheRemediesIsMeshedAtAFinerSize) {
 }
 
 TEST(MeshCommand, AFinerSizeOutsideTheAccuracyLimitsGoesOnePastIt) {
-  // tests/data/block_chamfered_0.8_ascii.stl (gmsh's ASCII tessellation, full precision, of
-  // tests/bench/cad_parts/block_chamfer_0.8.geo: 50 × 30 × 12, every edge chamfered 0.8). In the
-  // -march=native build of b126089 the default 3.96 was within the accuracy limits (0.44% of the
-  // diagonal) with one layer at 0.212; at 0.7 of it the mesh was 0.61% off and refused as less
-  // accurate, and at 0.49 of it (1.94) it reached 0.348. At 0252885 the default mesh is 0.51%
-  // off (the last bits moved since), so the default size's own retries reach 1.94 (0.348) and the
-  // trial does not run: the helper then finds no trial warning and checks the mesh only.
-  expect_not_poor_finer_where_warned(test::source("tests/data/block_chamfered_0.8_ascii.stl"), "block_chamfered_ascii");
+  // tests/data/occt_solid.stl: gmsh 4.8.4's tessellation of OpenCASCADE's sample
+  // data/occ/solid.brep (Debian occt-misc, LGPL-2.1 with the OCCT exception), a 240 × 60 × 20 bar
+  // with rounded ends and holes. In the -march=native build the default 15.05 is within the
+  // accuracy limits at 0.284; at 0.7 of it the mesh reaches 0.350 but is 0.79% of the diagonal
+  // from the input, so it is refused as less accurate and the trial goes on as the default size's
+  // retries would; 0.49 of it (7.375) reaches 0.337 at 0.28%.
+  const nlohmann::json first_step = expect_kept_two_steps_finer(test::source("tests/data/occt_solid.stl"), "occt_solid");
+  ASSERT_FALSE(first_step.is_null());
+  const double distance = first_step["check"]["boundary_distance_over_diagonal"].get<double>();
+  const double volume = std::abs(first_step["check"]["volume_error"].get<double>());
+  EXPECT_TRUE(distance > 0.005 || volume > 0.01) << distance << " " << volume;  // outside the accuracy limits
 }
 
 TEST(MeshCommand, AFinerSizeKeptButStillPoorGoesOnePastIt) {
@@ -538,21 +569,12 @@ TEST(MeshCommand, AFinerSizeKeptButStillPoorGoesOnePastIt) {
   // 0.45 thick, 10 long and 3 tall on top). In the -march=native build the default 1.70 ends at
   // 0.193 across the fin, 0.7 of it at 0.250 — kept (0.05 higher) but below issue 6's 0.3 — and
   // 0.49 of it (0.833) at 0.350 (a binary that stopped at the first kept size wrote 0.250).
-  const std::string input = test::source("tests/data/block_with_fin_0.45.stl");
-  const auto [r, out, j] = run_mesh(input, "-q", "block_with_fin");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const Independent ind = check_file(out);
-  expect_valid(ind);
-  expect_follows_input(ind, io::read_surface(input));
-  std::smatch m;
-  const std::string warnings = j["warnings"].dump();
-  ASSERT_TRUE(std::regex_search(warnings, m, std::regex("meshed at size ([0-9.]+): the default size ([0-9.]+) was too "
-                                                        "coarse \\(its minimum scaled Jacobian was ([0-9.]+)\\)")))
-      << warnings;
-  const double size = std::stod(m[1]), first = std::stod(m[2]), first_min = std::stod(m[3]);
-  EXPECT_NEAR(size, 0.49 * first, 0.49 * 5e-4 * first);  // two steps of 0.7, to the warning's 4 digits
-  EXPECT_NEAR(j["size"].get<double>(), size, 5e-4 * size);
-  expect_kept_finer_mesh(j, ind, first, first_min, 0.49);
+  const nlohmann::json first_step =
+      expect_kept_two_steps_finer(test::source("tests/data/block_with_fin_0.45.stl"), "block_with_fin");
+  ASSERT_FALSE(first_step.is_null());
+  EXPECT_LT(first_step["min_scaled_jacobian"].get<double>(), 0.3);  // kept, but still below the goal
+  EXPECT_LE(first_step["check"]["boundary_distance_over_diagonal"].get<double>(), 0.005);
+  EXPECT_LE(std::abs(first_step["check"]["volume_error"].get<double>()), 0.01);
 }
 
 TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
