@@ -12,7 +12,6 @@
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -345,16 +344,30 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
 
 void write_surface(const std::filesystem::path& path, const SurfaceMesh& mesh) {
   check_surface_extension(path);
-  // Through a checked stream: OpenMesh's writers report success even when the disk filled up.
+  // As a polygon soup through CGAL's writers, the readers' counterparts, with all 17 digits:
+  // OpenMesh's writers round points to floats, 0.14 off for a torus at (1e6, 2e6, −3e6). STL
+  // holds floats and triangles by its format (binary; polygons as fans).
+  const std::string ext = lower_extension(path);
+  std::vector<Point> points;
+  points.reserve(mesh.n_vertices());
+  for (auto v : mesh.vertices()) points.emplace_back(mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2]);
+  std::vector<Polygon> polygons;
+  for (auto f : mesh.faces()) {
+    Polygon p;
+    for (auto v : mesh.fv_range(f)) p.push_back(static_cast<std::size_t>(v.idx()));
+    if (ext != ".stl") polygons.push_back(std::move(p));
+    else
+      for (std::size_t k = 1; k + 1 < p.size(); ++k) polygons.push_back({p[0], p[k], p[k + 1]});
+  }
+  // Through a checked stream: a writer's success does not say that the disk took the bytes.
   write_stream_atomically(path, [&](std::ostream& out) {
-    OpenMesh::IO::Options options = OpenMesh::IO::Options::Default;
-    if (lower_extension(path) == ".stl") options += OpenMesh::IO::Options::Binary;
-    omerr().disable();  // OpenMesh logs to stdout/stderr itself; our error says what failed
-    omlog().disable();
-    const bool ok = OpenMesh::IO::write_mesh(mesh, out, lower_extension(path), options, 17);
-    omerr().enable();
-    omlog().enable();
-    if (!ok) throw OutputError(fmt::format("cannot write surface {}", path.string()));
+    const auto digits = CGAL::parameters::stream_precision(17);
+    const bool ok = ext == ".stl"   ? CGAL::IO::write_STL(out, points, polygons, digits.use_binary_mode(true))
+                    : ext == ".off" ? CGAL::IO::write_OFF(out, points, polygons, digits)
+                    : ext == ".obj" ? CGAL::IO::write_OBJ(out, points, polygons, digits)
+                                    : CGAL::IO::write_PLY(out, points, polygons, digits);
+    // A stream that failed (a full disk) is write_stream_atomically's to report, with the reason.
+    if (!ok && out) throw OutputError(fmt::format("cannot write surface {}", path.string()));
   });
 }
 

@@ -187,6 +187,21 @@ TEST(SurfaceIo, WriteThenReadKeepsTheSurface) {
   }
 }
 
+TEST(SurfaceIo, WriteThenReadKeepsEveryDigitOfAPartFarFromTheOrigin) {
+  // A part placed in plant coordinates: a float (7 digits) at 3e6 is 0.25 off, a whole edge of a
+  // fine mesh. STL stores floats by its format; the others keep the doubles as they are.
+  SurfaceMesh m = io::read_surface(test::source("models/torus.off"));
+  for (auto v : m.vertices()) m.set_point(v, m.point(v) * (1 + 1e-7) + OpenMesh::Vec3d(1e6, 2e6, -3e6));
+  for (const char* name : {"far.off", "far.obj", "far.ply"}) {
+    io::write_surface(test::scratch(name), m);
+    const SurfaceMesh back = io::read_surface(test::scratch(name));
+    ASSERT_EQ(back.n_vertices(), m.n_vertices()) << name;
+    double worst = 0;
+    for (auto v : m.vertices()) worst = std::max(worst, (back.point(v) - m.point(v)).norm());
+    EXPECT_EQ(worst, 0.0) << name;
+  }
+}
+
 TEST(SurfaceIo, ReadErrorsNameTheDefect) {
   const auto message = [](const fs::path& p) { return input_error([&] { io::read_surface(p); }); };
   EXPECT_NE(message(test::scratch("missing.stl")).find("no such file"), std::string::npos);
