@@ -24,6 +24,7 @@
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <boost/iterator/function_output_iterator.hpp>
+#include <boost/property_map/function_property_map.hpp>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -660,6 +661,17 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
   if (options.drop_short_curves) drop_short_feature_curves(m, feature, size);
   return r;
 }
+
+// The volume a closed mesh bounds, signed by its orientation: PMP::volume, its tets from a vertex
+// of the mesh instead of the origin. From the origin the terms of a part far from it cancel to
+// noise: a sphere of radius 10 centred at (1e6, 2e6, −3e6) came out 15% too large, and the
+// automatic size retried down to 0.31 of itself (5.6M hexes, 171 s) to match it.
+double signed_volume(const CgalMesh& m) {
+  if (m.is_empty()) return 0;
+  const Kernel::Vector_3 shift = m.point(*m.vertices().begin()) - CGAL::ORIGIN;
+  const auto shifted = boost::make_function_property_map<CVertex>([&](CVertex v) { return m.point(v) - shift; });
+  return PMP::volume(m, CGAL::parameters::vertex_point_map(shifted));
+}
 }  // namespace
 
 PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& options,
@@ -680,7 +692,7 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
   out.flipped_components = std::count(flipped.begin(), flipped.end(), 1);
   // The input's own signed volume is negative for an inside-out part, which made every mesh of
   // one look 200% off and the automatic size retry three times, ever finer.
-  out.volume = PMP::volume(m);
+  out.volume = signed_volume(m);
   if (out.flipped_components)
     out.warnings.push_back(fmt::format("{}: {} of {} components were inside-out and were flipped",
                                        name, out.flipped_components, out.components));
@@ -754,12 +766,16 @@ double bounding_diagonal(const SurfaceMesh& mesh) {
 }
 
 double enclosed_volume(const SurfaceMesh& surface) {
-  double volume = 0;  // Σ of the signed tets from the origin to each face's triangle fan
+  if (surface.n_vertices() == 0) return 0;
+  // Σ of the signed tets from a vertex of the surface to each face's triangle fan: from the origin,
+  // the terms of a part far from it cancel to noise (see signed_volume).
+  const OpenMesh::Vec3d apex = surface.point(*surface.vertices_begin());
+  double volume = 0;
   for (auto f : surface.faces()) {
     OpenMesh::Vec3d first, previous;
     int k = 0;
     for (auto u : surface.fv_range(f)) {
-      const OpenMesh::Vec3d& p = surface.point(u);
+      const OpenMesh::Vec3d p = surface.point(u) - apex;
       if (k == 0) first = p;
       else if (k >= 2) volume += OpenMesh::dot(first, OpenMesh::cross(previous, p)) / 6.0;
       previous = p, ++k;
@@ -785,7 +801,7 @@ double default_size(const SurfaceMesh& mesh) {
   // normal (wall_thickness), so the input is turned to bound a positive volume first;
   // read_surface has made each component's faces agree.
   CgalMesh m = to_cgal(mesh);
-  if (PMP::volume(m) < 0) PMP::reverse_face_orientations(m);
+  if (signed_volume(m) < 0) PMP::reverse_face_orientations(m);
   // Walls of more than half h are left alone: that is a hex or two across them already, and a
   // size a little smaller perturbs more than it resolves (gmsh's boolean demo, walls 0.99 h,
   // lost its first layer at 0.6% smaller).

@@ -116,6 +116,9 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   std::iota(parent.begin(), parent.end(), 0);
   for (const auto& t : inner.corners)
     for (int k = 1; k < 3; ++k) parent[root(parent, local[t[k]])] = root(parent, local[t[0]]);
+  // Each component's signed volume from tets with their apex at a front node, not the origin,
+  // whose terms for a part far from it cancel to noise (see front::enclosed_volume).
+  const Vec3 apex = corner_nodes.empty() ? Vec3::Zero() : mesh.points[corner_nodes[0]];
   std::map<std::size_t, double> volume;
   std::map<std::size_t, std::size_t> largest;  // component → patch of largest area
   std::map<std::size_t, double> largest_area;
@@ -124,7 +127,7 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
     const auto& c = inner.corners[t];
     const Vec3 &a = mesh.points[c[0]], &b = mesh.points[c[1]], &d = mesh.points[c[2]];
     const std::size_t comp = root(parent, local[c[0]]);
-    volume[comp] += a.dot(b.cross(d)) / 6.0;
+    volume[comp] += (a - apex).dot((b - apex).cross(d - apex)) / 6.0;
     const double area = 0.5 * (b - a).cross(d - a).norm();
     if (area > largest_area[comp]) largest_area[comp] = area, largest[comp] = t;
     edge_sum += (b - a).norm() + (d - b).norm() + (a - d).norm();

@@ -66,10 +66,11 @@ Independent check_file(const std::string& path) {
     const auto& q = oriented[key];
     // Divergence theorem on the boundary quads: the flux through a bilinear quad is exactly the
     // mean of its two diagonal triangulations.
-    const auto p = [&](int i) { return m.points[q[i]]; };
+    // (Tets from the first node, not the origin: a part far from it cancels to noise.)
+    const auto p = [&](int i) { return Vec3(m.points[q[i]] - m.points[0]); };
     const auto tri = [&](int a, int b, int c) { return p(a).dot(p(b).cross(p(c))) / 6.0; };
     r.volume += 0.5 * (tri(0, 1, 2) + tri(0, 2, 3) + tri(0, 1, 3) + tri(1, 2, 3));
-    r.boundary.push_back({p(0), p(1), p(2), p(3)});
+    r.boundary.push_back({m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]});
     for (int i = 0; i < 4; ++i) ++edges[{std::min(q[i], q[(i + 1) % 4]), std::max(q[i], q[(i + 1) % 4])}];
   }
   for (const auto& [e, count] : edges) r.open_boundary_edges += count != 2;
@@ -132,10 +133,12 @@ double bounding_diagonal(const SurfaceMesh& s) {
 }
 
 double surface_volume(const SurfaceMesh& s) {
+  if (s.n_vertices() == 0) return 0;
+  const OpenMesh::Vec3d apex = s.point(*s.vertices_begin());  // not the origin: a part far from it
   double v = 0;
   for (auto f : s.faces()) {
     std::vector<OpenMesh::Vec3d> p;
-    for (auto u : s.fv_range(f)) p.push_back(s.point(u));
+    for (auto u : s.fv_range(f)) p.push_back(s.point(u) - apex);
     for (std::size_t k = 1; k + 1 < p.size(); ++k) v += OpenMesh::dot(p[0], OpenMesh::cross(p[k], p[k + 1])) / 6.0;
   }
   return v;
@@ -827,6 +830,32 @@ TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
   const Independent ind = check_file(out);
   expect_valid(ind);
   EXPECT_NEAR(ind.volume, std::abs(surface_volume(cube)), 0.01 * ind.volume);
+}
+
+TEST(MeshCommand, APartFarFromTheOriginMeshesLikeItsCopyAtIt) {
+  // The sphere moved to (1e6, 2e6, -3e6) (a CAD part placed in plant coordinates), written with
+  // 17 digits. Volumes summed over tets from the origin cancelled there to 15% of the sphere's
+  // (radius 10: 0.0001% of each term): the automatic size retried to 0.31 of itself, 5.6M hexes
+  // in 171 s, and still warned that the volume was 15% off.
+  const SurfaceMesh sphere = io::read_surface(test::source("models/sphere.stl"));
+  SurfaceMesh far = sphere;
+  for (auto v : far.vertices()) far.set_point(v, far.point(v) + OpenMesh::Vec3d(1e6, 2e6, -3e6));
+  const fs::path input = test::scratch("far_sphere.off");
+  io::write_surface(input, far);
+  const auto [r, out, j] = run_mesh(input.string(), "-q", "far_sphere");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto [r0, out0, j0] = run_mesh(test::source("models/sphere.stl"), "-q", "sphere_at_origin");
+  ASSERT_EQ(r0.exit_code, 0) << r0.err;
+  const std::string warnings = j["warnings"].dump();
+  EXPECT_EQ(warnings.find("volume"), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("too coarse"), std::string::npos) << warnings;
+  EXPECT_NEAR(j["size"].get<double>(), j0["size"].get<double>(), 1e-6 * j0["size"].get<double>());
+  EXPECT_LT(std::abs(j["check"]["volume_error"].get<double>()), 0.01);
+  EXPECT_NEAR(j["hexes"].get<double>(), j0["hexes"].get<double>(), 0.02 * j0["hexes"].get<double>());
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  expect_follows_input(ind, far);
+  EXPECT_NEAR(ind.min_sj, j0["min_scaled_jacobian"].get<double>(), 0.02);
 }
 
 TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
