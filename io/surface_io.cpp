@@ -7,6 +7,7 @@
 #include "mesher/core/point_text.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <Eigen/Geometry>
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -237,6 +238,28 @@ std::size_t check_topology(const std::string& file, const std::vector<Point>& po
                                  file, pinched, at(points[first_pinched])));
   return misoriented;
 }
+
+// Refuses a part whose size or place the pipeline's arithmetic does not keep. Measured on a
+// sphere 35 across, scaled: 1e-18 to 1e35 meshed as at 1; 1e-20 and 1e-35 failed a CGAL
+// assertion (a ray too short to leave its source), 1e40 lost 5 of its 12 layers, 1e60 crashed in
+// GMP on an infinite distance and 1e-300 hung. Moved away from the origin: at 1.7e11 as at it, at
+// 1.7e12 (5e10 of its diagonals) it ended at 0.254 instead of 0.350.
+void check_scale(const std::vector<Point>& points, const std::vector<Polygon>& polygons, const std::string& file) {
+  Eigen::AlignedBox3d box;
+  for (const Polygon& f : polygons)
+    for (std::size_t v : f) box.extend(Eigen::Vector3d(points[v].x(), points[v].y(), points[v].z()));
+  const double diagonal = box.diagonal().norm();
+  const double farthest = box.min().cwiseAbs().cwiseMax(box.max().cwiseAbs()).norm();
+  constexpr double kSmallest = 1e-15, kLargest = 1e15, kFarthest = 1e10;
+  if (!(diagonal >= kSmallest && diagonal <= kLargest))
+    throw InputError(fmt::format("{}: the part is {:.3g} across (its bounding box's diagonal), outside the {:g} "
+                                 "to {:g} plaster meshes: scale it to other units",
+                                 file, diagonal, kSmallest, kLargest));
+  if (farthest > kFarthest * diagonal)
+    throw InputError(fmt::format("{}: the part is {:.3g} across but {:.3g} from the origin, more than {:g} times its "
+                                 "size: its coordinates keep too few digits across it; move it nearer the origin",
+                                 file, diagonal, farthest, kFarthest));
+}
 }  // namespace
 
 SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* report) {
@@ -267,6 +290,7 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
       if (v >= points.size())
         throw InputError(fmt::format("{}: face {} refers to missing vertex {}", file, f, v));
   }
+  check_scale(points, polygons, file);
 
   // Merge exactly coincident vertices (raw STL repeats every vertex; other exports do too).
   SurfaceReadReport local;

@@ -21,7 +21,8 @@ struct SurfaceReadReport {
 /// few (≤ 1% of the faces), then checks the topology on the soup — where nothing has been
 /// silently dropped yet — and builds the OpenMesh surface.
 /// Throws InputError naming the file and the defect: missing, empty, unknown extension,
-/// unparsable, no faces, non-finite coordinates, bad vertex ids, too many degenerate faces,
+/// unparsable, no faces, non-finite coordinates, bad vertex ids, a part outside 1e-15 to 1e15
+/// across or more than 1e10 of its diagonals from the origin, too many degenerate faces,
 /// non-manifold edges ("N edges shared by more than two faces"), non-manifold vertices, boundary
 /// edges ("not closed: N boundary edges in M holes"), inconsistently oriented faces.
 /// Several components are accepted; orientation as a whole and self-intersections are the

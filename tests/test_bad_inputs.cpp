@@ -69,7 +69,10 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"duplicate_vertices.off", 0, ""},
                       BadCase{"degenerate_face.off", 0, ""},
                       BadCase{"tet_1e12.off", 0, ""},
-                      BadCase{"tet_1e-12.off", 0, ""}),
+                      BadCase{"tet_1e-12.off", 0, ""},
+                      BadCase{"tet_1e20.off", 2, "across (its bounding box's diagonal), outside the 1e-15 to 1e+15"},
+                      BadCase{"tet_1e-20.off", 2, "across (its bounding box's diagonal), outside the 1e-15 to 1e+15"},
+                      BadCase{"tet_far.off", 2, "from the origin, more than 1e+10 times its size"}),
     [](const auto& info) {
       std::string n = info.param.file;
       for (char& ch : n)

@@ -55,6 +55,10 @@ with open("truncated.stl", "wb") as f:
 # Far from unit scale: the mesher must be scale-free.
 off("tet_1e12.off", [tuple(1e12 * c for c in p) for p in tet_points], tet)
 off("tet_1e-12.off", [tuple(1e-12 * c for c in p) for p in tet_points], tet)
+# Beyond what its arithmetic keeps (io/surface_io.cpp, check_scale): refused, not crashed on.
+off("tet_1e20.off", [tuple(1e20 * c for c in p) for p in tet_points], tet)
+off("tet_1e-20.off", [tuple(1e-20 * c for c in p) for p in tet_points], tet)
+off("tet_far.off", [(p[0] + 1e11, p[1], p[2]) for p in tet_points], tet)
 # Two overlapping octahedra as one file: a self-intersecting surface.
 octa = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
 octa_faces = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)]
