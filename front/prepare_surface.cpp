@@ -790,7 +790,10 @@ double estimated_hexes(const SurfaceMesh& input, double size) {
 }
 
 double default_size(const SurfaceMesh& mesh) {
-  const double coarse = std::max(median_edge_length(mesh), bounding_diagonal(mesh) / 60.0);
+  // Nor above 1/10 of the diagonal: a box exported as 12 triangles (median edge 10 on a 10 mm
+  // cube) was one hex across, 96 split tetrahedra without a layer (1/10: 8808 hexes, 3 layers).
+  const double diagonal = bounding_diagonal(mesh);
+  const double coarse = std::clamp(median_edge_length(mesh), diagonal / 60.0, diagonal / 10.0);
   // A CAD export's plate or bar is a few long triangles: their median edge spans the part, and
   // h many times the thickness gave a 100 × 100 × 1 plate mean scaled Jacobian 0.20 and 3.8%
   // of its volume lost, a 200 × 1 × 1 bar 0.18, and failed outright on a finer tessellation of

@@ -68,7 +68,8 @@ double estimated_hexes(const SurfaceMesh& input, double size);
 constexpr double kDefaultHexBudget = 1e6;
 
 /// The h used when none is given: the median edge length, but not below 1/60 of the bounding
-/// box's diagonal — a finely scanned surface would otherwise ask for millions of hexes — and not
+/// box's diagonal — a finely scanned surface would otherwise ask for millions of hexes — nor
+/// above 1/10 of it (a coarsely exported CAD box), and not
 /// above the median (area-weighted) thickness of the part's walls where that is under half of
 /// it, so that a plate or a bar gets hexes across it, unless that would be more than
 /// kDefaultHexBudget hexes.

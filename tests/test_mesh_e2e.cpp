@@ -683,8 +683,8 @@ TEST(MeshCommand, WithoutSizeRetriesUntilTheVolumeOfAThinShaftIsWithinOnePercent
 }
 
 TEST(MeshCommand, WithoutSizeRetriesUntilTheBoundaryIsWithinHalfAPercentOfTheDiagonal) {
-  // The CAD cylinder's default size (5, from its median edge) loses 4.8% of its volume; the size
-  // that fixes the volume (2.45) still leaves the boundary 1.3% of the diagonal from the round.
+  // The CAD cylinder's default size (1.855, a tenth of its diagonal: its median edge is 5) leaves
+  // the boundary 0.9% of the diagonal from the round (at 5 it lost 4.8% of its volume).
   // Without --size both of issue 6's accuracy goals must hold on the written file.
   const std::string input = test::source("models/cad_cylinder.stl");
   const auto [r, out, j] = run_mesh(input, "-q", "cad_cylinder_default");
@@ -708,6 +708,23 @@ TEST(MeshCommand, WithoutSizeAFacetedPlateIsMeshedWithHexesAcrossItsThickness) {
   expect_valid(ind);
   EXPECT_GT(ind.min_sj, 0.25);
   EXPECT_GT(ind.mean_sj, 0.55);
+  expect_follows_input(ind, io::read_surface(input.string()));
+}
+
+TEST(MeshCommand, WithoutSizeABoxExportedAsTwelveTrianglesIsMeshedWithLayers) {
+  // A 10 mm cube exported as 12 triangles: from its median edge (10) the default size was the
+  // cube, one hex across — 96 split tetrahedra, no layer. At most a tenth of the diagonal: layers
+  // follow its faces.
+  const fs::path input = test::scratch("faceted_cube.stl");
+  io::write_surface(input, test::faceted_box(10, 10, 10));
+  const auto [r, out, j] = run_mesh(input.string(), "-q", "faceted_cube");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LE(j["size"].get<double>(), std::sqrt(300.0) / 10 + 1e-9);
+  EXPECT_GE(j["front"]["layers"].get<int>(), 1) << j["front"];
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_GT(ind.hexes, 1000u);
+  EXPECT_GT(ind.min_sj, 0.3);
   expect_follows_input(ind, io::read_surface(input.string()));
 }
 

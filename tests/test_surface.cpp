@@ -278,9 +278,10 @@ TEST(SurfacePreparation, DefaultSizeIsAtMostTheWallThicknessWithinAHexBudget) {
   const SurfaceMesh plate = test::faceted_box(40, 30, 1);
   EXPECT_NEAR(front::default_size(plate), 1.0, 1e-9);
   EXPECT_NEAR(front::default_size(test::turned_inside_out(plate)), 1.0, 1e-9);
-  // A cube is thicker than its median edge: that stays.
+  // A cube is thicker than its median edge, which spans a face: a tenth of the diagonal stays.
   const SurfaceMesh cube = test::faceted_box(10, 10, 10);
-  EXPECT_EQ(front::default_size(cube), front::median_edge_length(cube));
+  EXPECT_GE(front::median_edge_length(cube), 10.0);
+  EXPECT_NEAR(front::default_size(cube), std::sqrt(300.0) / 10, 1e-12);
   // 1000 × 1000 × 1 at h 1 would be 34 M hexes: the default stops at the budget.
   const SurfaceMesh sheet = test::faceted_box(1000, 1000, 1);
   const double size = front::default_size(sheet);
