@@ -745,6 +745,14 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
           "{}: remeshing to size {:.4g} made the surface self-intersect (thin walls or gaps "
           "below the size); use a smaller --size",
           name, out.size));
+    // At a size near the part's own, the collapses can fold a whole component through itself: a
+    // sphere 17.3 across at h 8 came out as a tetrahedron turned inside out, which the void fill
+    // took for a cavity (TetGen then produced no tetrahedra). PMP::does_bound_a_volume accepts
+    // it (a lone component turned inside out bounds the space outside it); its volume does not.
+    if (!(signed_volume(m) > 0))
+      throw SizeTooCoarse(fmt::format("{}: remeshing to size {:.4g} turned the surface inside out (the part is {:.3g} "
+                                      "across); use a smaller --size",
+                                      name, out.size, bounding_diagonal(input)));
   }
   out.mesh = to_openmesh(m);
   out.feature_edge = edge_flags(m, feature, out.mesh);

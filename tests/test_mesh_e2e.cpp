@@ -887,6 +887,18 @@ TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(MeshCommand, ASizeNearThePartsOwnIsAnErrorNamingWhatItDidToTheSurface) {
+  // The sphere (17.3 across) at h 8 was remeshed to a tetrahedron turned inside out, which the void
+  // fill took for a cavity: "TetGen produced no tetrahedra". Now the surface stage says so.
+  const fs::path out = test::scratch("sphere_at_8.vtu");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
+                                   " --size 8 -o " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("remeshing to size 8 turned the surface inside out"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("smaller --size"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(MeshCommand, FewerLayersThanAskedForAreAWarningWithTheReason) {
   // --layers 2 on the wedge, whose 15° edge inverts the first layer: the core fills the part, and
   // the user is told why the layers asked for are not there.
