@@ -875,28 +875,31 @@ TEST(MeshCommand, APartFarFromTheOriginMeshesLikeItsCopyAtIt) {
   EXPECT_NEAR(ind.min_sj, j0["min_scaled_jacobian"].get<double>(), 0.02);
 }
 
-TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
-  // With --size the user's choice stands: no retry, exit 1 with the reason, no file.
-  const fs::path out = test::scratch("cone_too_coarse.vtu");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/cone.stl") +
-                                   " --size 1.2 -o " + out.string());
+namespace {
+// `plaster mesh MODEL --size SIZE` refused as too coarse: exit 1, an error with `reason` that
+// advises a smaller --size (not an internal error), and no file.
+void expect_size_refused(const std::string& model, const std::string& size, const std::string& reason) {
+  const fs::path out = test::scratch("refused_at_" + size + ".vtu");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source(model) + " --size " + size +
+                                   " -o " + out.string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("plaster: error:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("plaster: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("smaller --size"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+}  // namespace
+
+TEST(MeshCommand, AChosenSizeTooCoarseIsAnErrorNotACrashAndWritesNothing) {
+  // With --size the user's choice stands: no retry, exit 1 with the reason, no file.
+  expect_size_refused("models/cone.stl", "1.2", "models/cone.stl");
 }
 
 TEST(MeshCommand, ASizeNearThePartsOwnIsAnErrorNamingWhatItDidToTheSurface) {
   // The sphere (17.3 across) at h 8 was remeshed to a tetrahedron turned inside out, which the void
   // fill took for a cavity: "TetGen produced no tetrahedra". Now the surface stage says so.
-  const fs::path out = test::scratch("sphere_at_8.vtu");
-  const auto r = test::run_command(test::bin("plaster") + " mesh " + test::source("models/sphere.stl") +
-                                   " --size 8 -o " + out.string());
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("remeshing to size 8 turned the surface inside out"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("smaller --size"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out));
+  expect_size_refused("models/sphere.stl", "8", "remeshing to size 8 turned the surface inside out");
 }
 
 TEST(MeshCommand, FewerLayersThanAskedForAreAWarningWithTheReason) {
