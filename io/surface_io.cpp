@@ -7,12 +7,12 @@
 #include "mesher/core/point_text.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <Eigen/Geometry>
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -851,9 +851,10 @@ TEST(MeshCommand, AnInsideOutInputMeshesLikeItsRightWayOutCopy) {
 
 TEST(MeshCommand, APartFarFromTheOriginMeshesLikeItsCopyAtIt) {
   // The sphere moved to (1e6, 2e6, -3e6) (a CAD part placed in plant coordinates), written with
-  // 17 digits. Volumes summed over tets from the origin cancelled there to 15% of the sphere's
-  // (radius 10: 0.0001% of each term): the automatic size retried to 0.31 of itself, 5.6M hexes
-  // in 171 s, and still warned that the volume was 15% off.
+  // 17 digits. Volumes summed over tets from the origin cancel there to noise: a sphere of radius
+  // 10 at that place came out 15% too large, and the automatic size retried to 0.31 of itself
+  // (5.6M hexes, 171 s) and still warned that the volume was 15% off; this one failed the test
+  // after 30 s of retries.
   const SurfaceMesh sphere = io::read_surface(test::source("models/sphere.stl"));
   SurfaceMesh far = sphere;
   for (auto v : far.vertices()) far.set_point(v, far.point(v) + OpenMesh::Vec3d(1e6, 2e6, -3e6));
