@@ -386,7 +386,8 @@ void write_surface(const std::filesystem::path& path, const SurfaceMesh& mesh) {
   // Through a checked stream: a writer's success does not say that the disk took the bytes.
   write_stream_atomically(path, [&](std::ostream& out) {
     const auto digits = CGAL::parameters::stream_precision(17);
-    const bool ok = ext == ".stl"   ? CGAL::IO::write_STL(out, points, polygons, digits.use_binary_mode(true))
+    if (ext == ".stl") CGAL::IO::set_mode(out, CGAL::IO::BINARY);  // a stream's writer reads the mode from it
+    const bool ok = ext == ".stl"   ? CGAL::IO::write_STL(out, points, polygons, digits)
                     : ext == ".off" ? CGAL::IO::write_OFF(out, points, polygons, digits)
                     : ext == ".obj" ? CGAL::IO::write_OBJ(out, points, polygons, digits)
                                     : CGAL::IO::write_PLY(out, points, polygons, digits);

@@ -184,6 +184,9 @@ TEST(SurfaceIo, WriteThenReadKeepsTheSurface) {
     const SurfaceMesh back = io::read_surface(test::scratch(name));
     EXPECT_EQ(back.n_faces(), m.n_faces()) << name;
     EXPECT_EQ(back.n_vertices(), m.n_vertices()) << name;
+    if (std::string(name) == "t.stl") {  // binary: an 80-byte header, the count, 50 bytes a triangle
+      EXPECT_EQ(fs::file_size(test::scratch(name)), 84 + 50 * back.n_faces());
+    }
   }
 }
 
