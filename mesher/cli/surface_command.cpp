@@ -33,8 +33,9 @@ void write_polygon_surface(const std::string& path, const SurfaceMesh& mesh) {
 
 void add_surface_options(CLI::App& sub, front::SurfaceOptions& options) {
   sub.add_option("--size", options.size,
-                 "target edge length h (default: the median input edge, but at least 1/60 of the "
-                 "bounding-box diagonal, and at most the median wall thickness of a thin part; "
+                 "target edge length h (default: the median input edge, but at least 1/60 and at "
+                 "most 1/10 of the bounding-box diagonal, and at most the median wall thickness of a "
+                 "thin part; "
                  "plaster mesh retries a default too coarse for the part smaller, and one whose "
                  "mesh stays under 0.3 minimum scaled Jacobian, where the part's features allow "
                  "more, at 0.7 and 0.49 of it)")
