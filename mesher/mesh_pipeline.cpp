@@ -141,7 +141,11 @@ Raised fill_and_raise(MeshResult r, const front::Layers& layers, const front::Su
   if (options.shell_only) return {std::move(r), {}};
   clock.start("core", note);
   const std::size_t first_core = r.mesh.hexes.size();
-  r.core = fill_void(r.mesh, layers.fronts.back(), name);
+  r.core = fill_void(r.mesh, layers.fronts.back(), name, options.core);
+  if (r.core.steiner_points >= r.core.steiner_limit)
+    r.warnings.push_back(fmt::format("{}: TetGen stopped refining the core at its limit of {} added points, short of "
+                                     "its quality bounds (switches {}): the core's hexes may be poorer",
+                                     name, r.core.steiner_limit, r.core.switches));
   r.region.resize(r.mesh.hexes.size(), 0);
   // Split hexes the projected surface nodes inverted or flattened get them back on their
   // triangles (the optimiser then slides them towards the input as far as validity allows).

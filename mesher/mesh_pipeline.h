@@ -19,6 +19,7 @@ namespace plaster::mesher {
 struct MeshOptions {
   front::SurfaceOptions surface;
   front::LayerOptions layers;
+  TetQuality core;  ///< TetGen's quality bounds for the core's tets (see fill_void)
   /// The optimiser lifts corners towards 0.35, a margin over issue 6's minimum scaled Jacobian
   /// 0.3 that costs little: unseen parts whose minimum ended at the target 0.3 end at 0.34–0.35
   /// with a mean lower by 0.001 (median; at most 0.012).

@@ -101,7 +101,7 @@ std::vector<char> tets_flat_on_front(const std::vector<std::array<int, 4>>& tets
   return removed;
 }
 
-VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& name) {
+VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& name, const TetQuality& quality) {
   VoidFill out;
   const bool front_is_boundary = mesh.hexes.empty();  // no layers: the front is the surface
   // Front corner nodes → TetGen point indices.
@@ -180,7 +180,12 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   // all three edges on the front): minimum scaled Jacobian 0.11 → 0.26 on a CAD part, mean
   // +0.01–0.02 on every model in models/.
   const double max_volume = std::pow(2.0 * mean_edge, 3) / (6.0 * std::sqrt(2.0));
-  out.switches = fmt::format("pYQq1.3/15O7/7o/130a{:.6g}", max_volume);
+  double enclosed = 0;  // bodies less cavities
+  for (const auto& [comp, v] : volume) enclosed += v;
+  out.steiner_limit =
+      static_cast<std::size_t>(std::ceil(kSteinerPerTet * (std::max(enclosed, 0.0) / max_volume + corner_nodes.size())));
+  out.switches = fmt::format("pYQq{:g}/{:g}O7/7o/130a{:.6g}S{}", quality.radius_edge, quality.min_dihedral, max_volume,
+                             out.steiner_limit);
   std::vector<char> switches(out.switches.begin(), out.switches.end());
   switches.push_back('\0');
   try {
@@ -191,6 +196,7 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   if (result.numberoftetrahedra <= 0)
     throw MeshingFailure(fmt::format("{}: TetGen produced no tetrahedra", name));
   out.tetrahedra = static_cast<std::size_t>(result.numberoftetrahedra);
+  out.steiner_points = static_cast<std::size_t>(result.numberofpoints - in.numberofpoints);
 
   // TetGen keeps the input points first (-Y adds none on the boundary); new ones are interior.
   std::vector<int> node(result.numberofpoints);

@@ -10,6 +10,12 @@
 
 namespace plaster::mesher {
 
+/// The quality bounds TetGen refines the core's tetrahedra to (its -q switch).
+struct TetQuality {
+  double radius_edge = 1.3;  ///< largest circumradius over shortest edge
+  double min_dihedral = 15;  ///< smallest dihedral angle, degrees
+};
+
 /// What fill_void produced.
 struct VoidFill {
   std::size_t tetrahedra = 0;
@@ -17,12 +23,16 @@ struct VoidFill {
   std::size_t voids = 0;     ///< enclosed regions filled (bodies), cavities excluded
   std::string switches;      ///< the TetGen command line used
   std::size_t peeled = 0;    ///< tets lying flat on the boundary, left out (no layers only)
+  std::size_t steiner_points = 0;  ///< points TetGen added inside the front
+  std::size_t steiner_limit = 0;   ///< the most it may add (its -S switch); reached: refinement stopped there
 };
 
 /// Tetrahedralises the region enclosed by `inner` (a closed, outward-oriented, non-self-
 /// intersecting patch front over mesh.points) with TetGen's library API: `-pY` so every front
-/// triangle stays a tet face, quality bounds q1.3/15 with optimisation O7/7 of dihedrals above 130° (o/130), a volume bound
-/// from the front's mean edge length, quiet. Cavity shells (front components of negative volume) get a hole point. Each
+/// triangle stays a tet face, `quality` (q1.3/15 by default) with optimisation O7/7 of dihedrals
+/// above 130° (o/130), a volume bound from the front's mean edge length, at most kSteinerPerTet ×
+/// (the tets of that bound's size the front encloses + its corner nodes) added points (S, see
+/// VoidFill::steiner_limit), quiet. Cavity shells (front components of negative volume) get a hole point. Each
 /// tet (a,b,c,d) becomes 4 hexes (corner, 3 edge mids, 3 face centres, tet centre); on front
 /// triangles the front's own mid and centre nodes are used, so the result conforms to the layers;
 /// interior edges and faces get one node each. Appends points and hexes to `mesh`.
@@ -32,7 +42,15 @@ struct VoidFill {
 /// are interior-numbered, and the front's mid and centre nodes of the two triangles and of their
 /// shared edge are left unused (the caller lets the new ones slide and drops the unused ones).
 /// Throws MeshingFailure naming TetGen's reason (and where, when it says) on failure.
-VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& name);
+VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& name, const TetQuality& quality = {});
+
+/// Added points TetGen may insert per tet of the volume bound's size inside the front and per
+/// front corner node. Its refinement need not end (the -q bounds are below the ratio 2 it is
+/// proven to end at, and -Y forbids splitting the front): at q1.1/20, on the L-bracket's surface
+/// at h 1.5, it was still adding points after 90 s. At q1.3/15 it ended in all 237 runs over the
+/// 72 unseen parts (tests/bench/unseen_parts.sh), adding at most 0.32 per tet and node (median
+/// 0.11); 2 leaves a margin of 6 and bounds the time a non-ending refinement takes.
+inline constexpr double kSteinerPerTet = 2.0;
 
 /// Interior dihedral angle above which a tet with two faces on a boundary front is left out.
 inline constexpr double kFlatDihedral = 160.0;

@@ -7,6 +7,7 @@
 #include "io/surface_io.h"
 #include "mesher/core/error.h"
 #include "mesher/core/quality.h"
+#include "mesher/mesh_pipeline.h"
 #include "mesher/self_check.h"
 #include "tests/support/run_command.h"
 
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <regex>
 
 using namespace plaster;
@@ -95,6 +97,11 @@ double min_scaled_jacobian(const HexMesh& mesh, const std::vector<int>& hexes) {
   for (int c : hexes) sj = std::min(sj, hex_scaled_jacobian(hex_points(mesh, c)));
   return sj;
 }
+std::vector<int> all_hexes(const HexMesh& mesh) {
+  std::vector<int> hexes(mesh.hexes.size());
+  std::iota(hexes.begin(), hexes.end(), 0);
+  return hexes;
+}
 }  // namespace
 
 TEST(VoidFill, SplitHexesThatSurfaceNodesFlattenGetThemBackOnTheirTriangles) {
@@ -152,4 +159,40 @@ TEST(VoidFill, SplitHexesThatSurfaceNodesFlattenGetThemBackOnTheirTriangles) {
   const Vec3 kept = poor.points[node];
   EXPECT_EQ(mesher::flatten_front_nodes_of_poor_hexes(poor, f, 0), 0u);
   EXPECT_EQ(poor.points[node], kept);
+}
+
+TEST(VoidFill, TetGensRefinementStopsAtItsLimitOfAddedPoints) {
+  // Bounds tighter than TetGen's refinement can reach with the front kept whole: at q1.1/20 it
+  // added points without end on the L-bracket. The -S limit stops it there, and the split of
+  // what it made is still a valid core. At the default bounds it ends far below the limit.
+  front::SurfaceOptions o;
+  o.size = 1.5;
+  const front::PreparedSurface surface =
+      front::prepare_surface(io::read_surface(test::source("models/lbracket.stl")), o, "lbracket");
+  HexMesh tight_core, core;
+  const front::Front tight_front = front::make_front(surface, tight_core.points);
+  const front::Front f = front::make_front(surface, core.points);
+  const mesher::VoidFill tight = mesher::fill_void(tight_core, tight_front, "lbracket", {1.1, 20});
+  EXPECT_EQ(tight.steiner_points, tight.steiner_limit);
+  EXPECT_NE(tight.switches.find("q1.1/20"), std::string::npos) << tight.switches;
+  EXPECT_EQ(tight_core.hexes.size(), 4 * tight.tetrahedra);
+  EXPECT_GT(min_scaled_jacobian(tight_core, all_hexes(tight_core)), 0);
+  const mesher::VoidFill normal = mesher::fill_void(core, f, "lbracket");
+  EXPECT_LT(normal.steiner_points, normal.steiner_limit / 5) << normal.switches;
+  EXPECT_EQ(normal.steiner_limit, tight.steiner_limit);  // the same front
+  EXPECT_GT(min_scaled_jacobian(core, all_hexes(core)), 0);
+}
+
+TEST(VoidFill, AMeshWhoseCoreStoppedAtTheLimitSaysSo) {
+  mesher::MeshOptions options;
+  options.surface.size = 1.5;
+  options.core = {1.1, 20};
+  options.layers.max_layers = 0;  // the core's front is the surface, where those bounds are out of reach
+  const mesher::MeshResult r =
+      mesher::mesh_surface(io::read_surface(test::source("models/lbracket.stl")), options, "lbracket");
+  EXPECT_TRUE(r.check.ok);
+  EXPECT_EQ(r.core.steiner_points, r.core.steiner_limit) << r.core.switches;
+  ASSERT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.find("lbracket: TetGen stopped refining the core at its limit of ") == 0;
+  })) << testing::PrintToString(r.warnings);
 }

@@ -69,7 +69,8 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
   }
   j["regions"] = {{"layers", layer_hexes}, {"core", r.core.hexes}};
   j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches},
-               {"peeled_tetrahedra", r.core.peeled}};
+               {"peeled_tetrahedra", r.core.peeled}, {"steiner_points", r.core.steiner_points},
+               {"steiner_limit", r.core.steiner_limit}};
   j["optimisation"] = {{"moves", r.optimisation.moves},
                        {"min_scaled_jacobian_before", r.optimisation.min_scaled_jacobian_before},
                        {"mean_corner_condition_before", r.condition_before_optimising}};
