@@ -3,6 +3,7 @@
 #include "front/prepare_surface.h"
 
 #include "mesher/core/error.h"
+#include "mesher/core/float_spacing.h"
 #include "mesher/core/point_text.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -117,35 +118,13 @@ SelfIntersections crossing_faces(const CgalMesh& m) {
   return s;
 }
 
-// Where every coordinate is a float (binary STL stores them so) and the part lies far from the
-// origin for its size, the floats' spacing there, which can be what made its faces cross (a
-// sphere of radius 10 at (1e6, 2e6, −3e6): points 0.25 apart); otherwise 0.
-double float_spacing_if_far(const CgalMesh& m) {
-  CGAL::Bbox_3 box;
-  for (CVertex v : m.vertices()) {
-    const Point& p = m.point(v);
-    for (int a = 0; a < 3; ++a)
-      if (static_cast<double>(static_cast<float>(p[a])) != p[a]) return 0;
-    box += p.bbox();
-  }
-  const double farthest = std::max({std::abs(box.xmin()), std::abs(box.xmax()), std::abs(box.ymin()),
-                                    std::abs(box.ymax()), std::abs(box.zmin()), std::abs(box.zmax())});
-  const float at = static_cast<float>(farthest);
-  const double spacing = std::nextafter(at, std::numeric_limits<float>::infinity()) - at;
-  const double diagonal = std::sqrt(CGAL::square(box.x_span()) + CGAL::square(box.y_span()) + CGAL::square(box.z_span()));
-  return spacing > 1e-4 * diagonal ? spacing : 0;
-}
-
 void refuse_self_intersections(const CgalMesh& m, const std::string& name) {
   if (!PMP::does_self_intersect(m)) return;
   const SelfIntersections s = crossing_faces(m);
-  std::string why;
-  if (const double spacing = float_spacing_if_far(m); spacing > 0)
-    why = fmt::format("; its coordinates are floats (as binary STL stores them), {:.3g} apart that far from the "
-                      "origin: export the part nearer the origin, or in a format with more digits",
-                      spacing);
+  std::vector<Vec3> points;
+  for (CVertex v : m.vertices()) points.emplace_back(m.point(v).x(), m.point(v).y(), m.point(v).z());
   throw InputError(fmt::format("{}: self-intersecting: {} pairs of faces intersect (first near {}){}", name, s.pairs,
-                               point_text(s.first_near), why));
+                               point_text(s.first_near), coarse_float_hint(points)));
 }
 
 // Per face, the smallest vertex id in its cyclic order and the one after it: enough to tell

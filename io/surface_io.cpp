@@ -4,6 +4,7 @@
 #include "io/atomic_file.h"
 #include "io/file_names.h"
 #include "mesher/core/error.h"
+#include "mesher/core/float_spacing.h"
 #include "mesher/core/point_text.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -326,9 +327,14 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
     }
     kept.push_back(std::move(f));
   }
-  if (r.dropped_degenerate > std::max<std::size_t>(1, polygons.size() / 100))
-    throw InputError(fmt::format("{}: {} of {} faces are degenerate (repeat a vertex)", file,
-                                 r.dropped_degenerate, polygons.size()));
+  if (r.dropped_degenerate > std::max<std::size_t>(1, polygons.size() / 100)) {
+    // Coarse floats far from the origin merge a small part's vertices (see coarse_float_hint).
+    std::vector<Vec3> used;
+    for (const Polygon& f : polygons)
+      for (std::size_t v : f) used.emplace_back(points[v].x(), points[v].y(), points[v].z());
+    throw InputError(fmt::format("{}: {} of {} faces are degenerate (repeat a vertex){}", file, r.dropped_degenerate,
+                                 polygons.size(), coarse_float_hint(used)));
+  }
   if (kept.empty()) throw InputError(fmt::format("{}: no faces", file));
   if (r.merged_vertices && lower_extension(path) != ".stl")
     r.warnings.push_back(fmt::format("{}: merged {} duplicate vertices", file, r.merged_vertices));

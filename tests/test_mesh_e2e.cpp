@@ -877,18 +877,22 @@ TEST(MeshCommand, APartFarFromTheOriginMeshesLikeItsCopyAtIt) {
 }
 
 TEST(MeshCommand, ABinaryStlWhoseFloatsFoldAPartFarFromTheOriginSaysWhy) {
-  // The sphere at 0.3 of its size (radius 1.5), moved to (1e6, 2e6, -3e6) and written as binary
-  // STL: its floats there are 0.25 apart and some faces cross. The refusal names that cause.
-  SurfaceMesh far = io::read_surface(test::source("models/sphere.stl"));
-  for (auto v : far.vertices()) far.set_point(v, 0.3 * far.point(v) + OpenMesh::Vec3d(1e6, 2e6, -3e6));
-  const fs::path input = test::scratch("far_float_sphere.stl");
-  io::write_surface(input, far);
-  const auto [r, out, j] = run_mesh(input.string(), "-q", "far_float_sphere");
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("self-intersecting"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("its coordinates are floats (as binary STL stores them), 0.25 apart"), std::string::npos)
-      << r.err;
-  EXPECT_FALSE(fs::exists(out));
+  // The sphere at 0.3 and at 0.2 of its size (radius 1.5 and 1), moved to (1e6, 2e6, -3e6) and
+  // written as binary STL: its floats there are 0.25 apart, so at 0.3 some faces cross and at
+  // 0.2 some lose a vertex to a neighbour's. Either refusal names that cause.
+  for (const auto& [scale, defect] :
+       {std::pair{0.3, "self-intersecting"}, {0.2, "faces are degenerate (repeat a vertex)"}}) {
+    SurfaceMesh far = io::read_surface(test::source("models/sphere.stl"));
+    for (auto v : far.vertices()) far.set_point(v, scale * far.point(v) + OpenMesh::Vec3d(1e6, 2e6, -3e6));
+    const fs::path input = test::scratch("far_float_sphere.stl");
+    io::write_surface(input, far);
+    const auto [r, out, j] = run_mesh(input.string(), "-q", "far_float_sphere");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(defect), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("its coordinates are floats (as binary STL stores them), 0.25 apart"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 namespace {

@@ -1,4 +1,5 @@
 add_library(plaster_core
+  float_spacing.cpp
   hex_element.cpp
   hex_faces.cpp
   optimise.cpp
