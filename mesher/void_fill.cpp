@@ -182,8 +182,8 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   const double max_volume = std::pow(2.0 * mean_edge, 3) / (6.0 * std::sqrt(2.0));
   double enclosed = 0;  // bodies less cavities
   for (const auto& [comp, v] : volume) enclosed += v;
-  out.steiner_limit =
-      static_cast<std::size_t>(std::ceil(kSteinerPerTet * (std::max(enclosed, 0.0) / max_volume + corner_nodes.size())));
+  const double bound_tets = std::max(enclosed, 0.0) / max_volume;
+  out.steiner_limit = static_cast<std::size_t>(std::ceil(kSteinerPerTet * (bound_tets + corner_nodes.size())));
   out.switches = fmt::format("pYQq{:g}/{:g}O7/7o/130a{:.6g}S{}", quality.radius_edge, quality.min_dihedral, max_volume,
                              out.steiner_limit);
   std::vector<char> switches(out.switches.begin(), out.switches.end());
