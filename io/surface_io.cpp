@@ -13,6 +13,10 @@
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Surface_mesh.h>
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
@@ -261,6 +265,28 @@ void check_scale(const std::vector<Point>& points, const std::vector<Polygon>& p
                                  "size: its coordinates keep too few digits across it; move it nearer the origin",
                                  file, diagonal, farthest, kFarthest));
 }
+
+// Triangles whose corners are collinear (CGAL's exact predicate) have no area: exporters fill
+// T-junctions with them, and CGAL's self-intersection test counts each as crossing its
+// neighbours, so a sound part was refused as self-intersecting. In a closed, oriented triangle
+// soup, CGAL's remove_degenerate_faces flips the longest edge of each (its neighbour is then
+// split at the middle corner) or removes the middle corner where it has three faces, which
+// leaves the surface where it was. Returns how many there were, 0 for a soup with other polygons
+// (left as it is); any it cannot remove are refused later, as self-intersections.
+std::size_t remove_zero_area_triangles(std::vector<Point>& points, std::vector<Polygon>& polygons) {
+  std::size_t flat = 0;
+  for (const Polygon& f : polygons) flat += f.size() == 3 && CGAL::collinear(points[f[0]], points[f[1]], points[f[2]]);
+  if (flat == 0 || !std::all_of(polygons.begin(), polygons.end(), [](const Polygon& f) { return f.size() == 3; }))
+    return 0;
+  CGAL::Surface_mesh<Point> m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, m);
+  CGAL::Polygon_mesh_processing::remove_degenerate_faces(m);
+  m.collect_garbage();
+  points.clear();
+  polygons.clear();
+  CGAL::Polygon_mesh_processing::polygon_mesh_to_polygon_soup(m, points, polygons);
+  return flat;
+}
 }  // namespace
 
 SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* report) {
@@ -353,6 +379,15 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
     for (std::size_t f = 0; f < kept.size(); ++f) reversed += kept[f] != before[f];
     r.warnings.push_back(fmt::format("{}: reversed {} faces whose orientation disagreed with their "
                                      "neighbours'", file, reversed));
+  }
+
+  if (const std::size_t flat = remove_zero_area_triangles(merged, kept)) {
+    // CGAL clears a mesh whose every face is degenerate (four points on a line, as a tetrahedron).
+    if (kept.empty()) throw InputError(fmt::format("{}: every face has zero area (its corners are collinear)", file));
+    check_topology(file, merged, kept);  // checked again, not assumed: what follows relies on it
+    r.warnings.push_back(fmt::format("{}: removed {} faces of zero area (collinear corners, as exporters leave at "
+                                     "T-junctions) by flipping edges and removing vertices in line",
+                                     file, flat));
   }
 
   SurfaceMesh mesh;

@@ -19,12 +19,14 @@ struct SurfaceReadReport {
 /// Reads a triangle or polygon surface as a polygon soup (CGAL's readers; format by extension,
 /// any case), merges exactly coincident vertices, drops faces that repeat a vertex when they are
 /// few (≤ 1% of the faces), then checks the topology on the soup — where nothing has been
-/// silently dropped yet — and builds the OpenMesh surface.
+/// silently dropped yet —, removes triangles of zero area (collinear corners, filling
+/// T-junctions) with CGAL's remove_degenerate_faces, and builds the OpenMesh surface.
 /// Throws InputError naming the file and the defect: missing, empty, unknown extension,
 /// unparsable, no faces, non-finite coordinates, bad vertex ids, a part outside 1e-15 to 1e15
-/// across or more than 1e10 of its diagonals from the origin, too many degenerate faces,
-/// non-manifold edges ("N edges shared by more than two faces"), non-manifold vertices, boundary
-/// edges ("not closed: N boundary edges in M holes"), inconsistently oriented faces.
+/// across or more than 1e10 of its diagonals from the origin, too many degenerate faces, every
+/// face of zero area, non-manifold edges ("N edges shared by more than two faces"), non-manifold
+/// vertices, boundary edges ("not closed: N boundary edges in M holes"), inconsistently oriented
+/// faces.
 /// Several components are accepted; orientation as a whole and self-intersections are the
 /// surface preparation's business (front/).
 SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* report = nullptr);

@@ -64,6 +64,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"nonmanifold_vertex.off", 2, "vertices where separate sheets touch"},
                       BadCase{"nonorientable.off", 2, "non-orientable"},
                       BadCase{"overlapping.off", 2, "self-intersecting"},
+                      BadCase{"collinear.off", 2, "every face has zero area (its corners are collinear)"},
+                      BadCase{"t_junction.off", 0, ""},
                       BadCase{"inside_out.off", 0, ""},
                       BadCase{"misoriented.off", 0, ""},
                       BadCase{"duplicate_vertices.off", 0, ""},

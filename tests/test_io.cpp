@@ -258,6 +258,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSurface{"nonmanifold_edge.off", "1 edges shared by more than two faces"},
                       BadSurface{"nonmanifold_vertex.off", "1 vertices where separate sheets touch"},
                       BadSurface{"garbage.stl", "no faces could be read"},
+                      BadSurface{"collinear.off", "every face has zero area (its corners are collinear)"},
                       BadSurface{"wrong_counts.off", "more than the file"},
                       BadSurface{"huge_count.off", "more than the file"}),
     [](const auto& info) {
@@ -284,6 +285,22 @@ TEST(SurfaceIo, RepairableDefectsAreRepairedAndReported) {
   EXPECT_TRUE(is_closed(misoriented));
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_NE(report.warnings[0].find("reversed 1 faces"), std::string::npos) << report.warnings[0];
+  // A face of zero area filling a T-junction, which CGAL's self-intersection test counts as
+  // crossing its neighbours: removed, and the tetrahedron is whole again.
+  report = {};
+  const SurfaceMesh t_junction = io::read_surface(test::source("tests/data/bad/t_junction.off"), &report);
+  EXPECT_TRUE(is_closed(t_junction));
+  double volume = 0;
+  for (auto f : t_junction.faces()) {
+    std::vector<OpenMesh::Vec3d> p;
+    for (auto v : t_junction.fv_range(f)) p.push_back(t_junction.point(v));
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_GT(OpenMesh::cross(p[1] - p[0], p[2] - p[0]).norm(), 0.1);  // the other faces' twice area: 1 or √3
+    volume += OpenMesh::dot(p[0], OpenMesh::cross(p[1], p[2])) / 6;
+  }
+  EXPECT_NEAR(volume, 1.0 / 6.0, 1e-15);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("removed 1 faces of zero area"), std::string::npos) << report.warnings[0];
   // Inside-out is not a reading defect: the surface preparation flips it.
   EXPECT_EQ(io::read_surface(test::source("tests/data/bad/inside_out.off")).n_faces(), 4u);
 }

@@ -877,11 +877,12 @@ TEST(MeshCommand, APartFarFromTheOriginMeshesLikeItsCopyAtIt) {
 }
 
 TEST(MeshCommand, ABinaryStlWhoseFloatsFoldAPartFarFromTheOriginSaysWhy) {
-  // The sphere at 0.3 and at 0.2 of its size (radius 1.5 and 1), moved to (1e6, 2e6, -3e6) and
-  // written as binary STL: its floats there are 0.25 apart, so at 0.3 some faces cross and at
-  // 0.2 some lose a vertex to a neighbour's. Either refusal names that cause.
+  // The sphere at 0.25 and at 0.2 of its size (radius 1.25 and 1), moved to (1e6, 2e6, -3e6) and
+  // written as binary STL: its floats there are 0.25 apart, so at 0.25 some faces cross and at
+  // 0.2 some lose a vertex to a neighbour's. Either refusal names that cause. (At 0.3 the only
+  // defects are 2 faces repeating a vertex and 1 of zero area, which are repaired.)
   for (const auto& [scale, defect] :
-       {std::pair{0.3, "self-intersecting"}, {0.2, "faces are degenerate (repeat a vertex)"}}) {
+       {std::pair{0.25, "self-intersecting"}, {0.2, "faces are degenerate (repeat a vertex)"}}) {
     SurfaceMesh far = io::read_surface(test::source("models/sphere.stl"));
     for (auto v : far.vertices()) far.set_point(v, scale * far.point(v) + OpenMesh::Vec3d(1e6, 2e6, -3e6));
     const fs::path input = test::scratch("far_float_sphere.stl");

@@ -10,7 +10,7 @@ namespace plaster {
 
 /// Where every coordinate of `points` is a float (binary STL stores them so) and the part lies
 /// far from the origin for its size — the floats' spacing at its farthest coordinate over 1e-4
-/// of its bounding box's diagonal (a sphere of radius 1.5 at (1e6, 2e6, −3e6): 0.25) —, that
+/// of its bounding box's diagonal (a sphere of radius 1.25 at (1e6, 2e6, −3e6): 0.25) —, that
 /// spacing; otherwise 0.
 double coarse_float_spacing(const std::vector<Vec3>& points);
 

@@ -59,6 +59,11 @@ off("tet_1e-12.off", [tuple(1e-12 * c for c in p) for p in tet_points], tet)
 off("tet_1e20.off", [tuple(1e20 * c for c in p) for p in tet_points], tet)
 off("tet_1e-20.off", [tuple(1e-20 * c for c in p) for p in tet_points], tet)
 off("tet_far.off", [(p[0] + 1e11, p[1], p[2]) for p in tet_points], tet)
+# The edge 1–2 split at its midpoint (4) on one side only, the gap filled by a face of zero area,
+# as exporters fill T-junctions: repairable.
+off("t_junction.off", tet_points + [(0.5, 0.5, 0)], tet[:3] + [(1, 4, 3), (4, 2, 3), (1, 2, 4)])
+# Four points on a line joined as a tetrahedron: every face has zero area.
+off("collinear.off", [(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)], tet)
 # Two overlapping octahedra as one file: a self-intersecting surface.
 octa = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
 octa_faces = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)]
