@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Surface_mesh.h>
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -366,6 +367,12 @@ SurfaceMesh read_surface(const std::filesystem::path& path, SurfaceReadReport* r
     r.warnings.push_back(fmt::format("{}: merged {} duplicate vertices", file, r.merged_vertices));
   if (r.dropped_degenerate)
     r.warnings.push_back(fmt::format("{}: dropped {} degenerate faces", file, r.dropped_degenerate));
+  // A face written twice (exporters do) makes its edges look shared by four faces. One copy goes,
+  // whichever way round it is; where the copies are the common face of two parts in contact,
+  // their edges are still shared by three and the topology check below refuses them.
+  r.dropped_duplicates = CGAL::Polygon_mesh_processing::merge_duplicate_polygons_in_polygon_soup(merged, kept);
+  if (r.dropped_duplicates)
+    r.warnings.push_back(fmt::format("{}: dropped {} faces that repeated another face", file, r.dropped_duplicates));
 
   // A closed manifold whose faces disagree in orientation (common in STL exports) is repaired by
   // CGAL's orient_polygon_soup; one that cannot be oriented at all is refused.

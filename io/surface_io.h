@@ -13,14 +13,16 @@ namespace plaster::io {
 struct SurfaceReadReport {
   std::size_t merged_vertices = 0;    ///< exact duplicate vertices merged into one
   std::size_t dropped_degenerate = 0; ///< faces that repeated a vertex (after merging), dropped
+  std::size_t dropped_duplicates = 0; ///< faces that repeated another face (either way round), dropped
   std::vector<std::string> warnings;  ///< one line per repair, naming the file
 };
 
 /// Reads a triangle or polygon surface as a polygon soup (CGAL's readers; format by extension,
 /// any case), merges exactly coincident vertices, drops faces that repeat a vertex when they are
-/// few (≤ 1% of the faces), then checks the topology on the soup — where nothing has been
-/// silently dropped yet —, removes triangles of zero area (collinear corners, filling
-/// T-junctions) with CGAL's remove_degenerate_faces, and builds the OpenMesh surface.
+/// few (≤ 1% of the faces) and second copies of a face (CGAL's
+/// merge_duplicate_polygons_in_polygon_soup), each with a warning, then checks the topology on
+/// the soup, removes triangles of zero area (collinear corners, filling T-junctions) with CGAL's
+/// remove_degenerate_faces, and builds the OpenMesh surface.
 /// Throws InputError naming the file and the defect: missing, empty, unknown extension,
 /// unparsable, no faces, non-finite coordinates, bad vertex ids, a part outside 1e-15 to 1e15
 /// across or more than 1e10 of its diagonals from the origin, too many degenerate faces, every

@@ -66,6 +66,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"overlapping.off", 2, "self-intersecting"},
                       BadCase{"collinear.off", 2, "every face has zero area (its corners are collinear)"},
                       BadCase{"t_junction.off", 0, ""},
+                      BadCase{"duplicate_face.off", 0, ""},
+                      BadCase{"shared_face.off", 2, "3 edges shared by more than two faces"},
                       BadCase{"inside_out.off", 0, ""},
                       BadCase{"misoriented.off", 0, ""},
                       BadCase{"duplicate_vertices.off", 0, ""},

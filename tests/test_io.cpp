@@ -256,6 +256,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(BadSurface{"open.off", "not closed: 3 boundary edges in 1 hole ("},
                       BadSurface{"nonorientable.off", "non-orientable: 10 edges"},
                       BadSurface{"nonmanifold_edge.off", "1 edges shared by more than two faces"},
+                      BadSurface{"shared_face.off", "3 edges shared by more than two faces"},
                       BadSurface{"nonmanifold_vertex.off", "1 vertices where separate sheets touch"},
                       BadSurface{"garbage.stl", "no faces could be read"},
                       BadSurface{"collinear.off", "every face has zero area (its corners are collinear)"},
@@ -285,6 +286,15 @@ TEST(SurfaceIo, RepairableDefectsAreRepairedAndReported) {
   EXPECT_TRUE(is_closed(misoriented));
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_NE(report.warnings[0].find("reversed 1 faces"), std::string::npos) << report.warnings[0];
+  // A face written twice, once each way round: the copy goes.
+  report = {};
+  const SurfaceMesh duplicate = io::read_surface(test::source("tests/data/bad/duplicate_face.off"), &report);
+  EXPECT_EQ(duplicate.n_faces(), 4u);
+  EXPECT_TRUE(is_closed(duplicate));
+  EXPECT_EQ(report.dropped_duplicates, 1u);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("dropped 1 faces that repeated another face"), std::string::npos)
+      << report.warnings[0];
   // A face of zero area filling a T-junction, which CGAL's self-intersection test counts as
   // crossing its neighbours: removed, and the tetrahedron is whole again.
   report = {};

@@ -64,6 +64,11 @@ off("tet_far.off", [(p[0] + 1e11, p[1], p[2]) for p in tet_points], tet)
 off("t_junction.off", tet_points + [(0.5, 0.5, 0)], tet[:3] + [(1, 4, 3), (4, 2, 3), (1, 2, 4)])
 # Four points on a line joined as a tetrahedron: every face has zero area.
 off("collinear.off", [(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)], tet)
+# A face written twice, the second time the other way round: repairable.
+off("duplicate_face.off", tet_points, tet + [tet[1][::-1]])
+# Two tetrahedra in contact, each with its own copy of their common face (0, 1, 2): a copy goes,
+# and the face's edges are still shared by three faces.
+off("shared_face.off", tet_points + [(0, 0, -1)], tet + [(0, 1, 2), (0, 4, 1), (0, 2, 4), (1, 4, 2)])
 # Two overlapping octahedra as one file: a self-intersecting surface.
 octa = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
 octa_faces = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)]
