@@ -4,6 +4,7 @@ find_path(TETGEN_INCLUDE tetgen.h REQUIRED)
 
 add_library(plaster_mesher
   void_fill.cpp
+  tetgen_process.cpp
   self_check.cpp
   mesh_pipeline.cpp)
 target_include_directories(plaster_mesher PRIVATE ${TETGEN_INCLUDE})

@@ -5,9 +5,9 @@
 #include "mesher/core/point_text.h"
 #include "mesher/core/quality.h"
 #include "mesher/self_check.h"
+#include "mesher/tetgen_process.h"
 
 #include <fmt/format.h>
-#include <tetgen.h>
 
 #include <algorithm>
 #include <array>
@@ -21,19 +21,6 @@
 namespace plaster::mesher {
 
 namespace {
-// TetGen's error codes (tetgen.h, terminatetetgen) as messages.
-std::string tetgen_reason(int code) {
-  switch (code) {
-    case 1: return "out of memory";
-    case 2: return "internal error";
-    case 3: return "the front self-intersects";
-    case 4: return "a very small input feature size (front faces nearly touching)";
-    case 5: return "two very close input facets";
-    case 10: return "an input error";
-    default: return fmt::format("error code {}", code);
-  }
-}
-
 using Key2 = std::array<int, 2>;
 using Key3 = std::array<int, 3>;
 Key2 key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
@@ -146,30 +133,10 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
     holes.push_back((a + b + d) / 3.0 + 1e-3 * mean_edge * n);
   }
 
-  tetgenio in, result;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(corner_nodes.size());
-  in.pointlist = new REAL[3 * corner_nodes.size()];
-  for (std::size_t i = 0; i < corner_nodes.size(); ++i)
-    for (int a = 0; a < 3; ++a) in.pointlist[3 * i + a] = mesh.points[corner_nodes[i]](a);
-  in.numberoffacets = static_cast<int>(inner.corners.size());
-  in.facetlist = new tetgenio::facet[inner.corners.size()];
-  for (std::size_t t = 0; t < inner.corners.size(); ++t) {
-    tetgenio::facet& f = in.facetlist[t];
-    f.numberofpolygons = 1;
-    f.polygonlist = new tetgenio::polygon[1];
-    f.numberofholes = 0;
-    f.holelist = nullptr;
-    f.polygonlist[0].numberofvertices = 3;
-    f.polygonlist[0].vertexlist = new int[3];
-    for (int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = local[inner.corners[t][k]];
-  }
-  if (!holes.empty()) {
-    in.numberofholes = static_cast<int>(holes.size());
-    in.holelist = new REAL[3 * holes.size()];
-    for (std::size_t i = 0; i < holes.size(); ++i)
-      for (int a = 0; a < 3; ++a) in.holelist[3 * i + a] = holes[i](a);
-  }
+  TetGenInput in;
+  for (int v : corner_nodes) in.points.push_back(mesh.points[v]);
+  for (const auto& c : inner.corners) in.triangles.push_back({local[c[0]], local[c[1]], local[c[2]]});
+  in.holes = holes;
   // Volume bound: a regular tet of twice the front's edge length, l³/(6√2) with l = 2 ē (tets
   // at the front stay front-sized; the interior coarsens, which raises the share of good layer
   // hexes). Quality: radius-edge 1.3 and dihedral ≥ 15°, then TetGen's optimisation (O7/7):
@@ -186,31 +153,25 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   out.steiner_limit = static_cast<std::size_t>(std::ceil(kSteinerPerTet * (bound_tets + corner_nodes.size())));
   out.switches = fmt::format("pYQq{:g}/{:g}O7/7o/130a{:.6g}S{}", quality.radius_edge, quality.min_dihedral, max_volume,
                              out.steiner_limit);
-  std::vector<char> switches(out.switches.begin(), out.switches.end());
-  switches.push_back('\0');
-  try {
-    tetrahedralize(switches.data(), &in, &result);
-  } catch (int code) {
-    throw MeshingFailure(fmt::format("{}: TetGen could not fill the void: {}", name, tetgen_reason(code)));
-  }
-  if (result.numberoftetrahedra <= 0)
-    throw MeshingFailure(fmt::format("{}: TetGen produced no tetrahedra", name));
-  out.tetrahedra = static_cast<std::size_t>(result.numberoftetrahedra);
-  out.steiner_points = static_cast<std::size_t>(result.numberofpoints - in.numberofpoints);
+  const TetGenOutput result = run_tetgen(
+      in, out.switches, kTetGenSeconds + kTetGenSecondsPerPoint * (in.points.size() + out.steiner_limit), name);
+  if (result.tets.empty()) throw MeshingFailure(fmt::format("{}: TetGen produced no tetrahedra", name));
+  out.tetrahedra = result.tets.size();
+  out.steiner_points = result.points.size() - in.points.size();
 
   // TetGen keeps the input points first (-Y adds none on the boundary); new ones are interior.
-  std::vector<int> node(result.numberofpoints);
-  for (int i = 0; i < result.numberofpoints; ++i) {
-    if (i < in.numberofpoints) {
+  std::vector<int> node(result.points.size());
+  for (std::size_t i = 0; i < result.points.size(); ++i) {
+    if (i < in.points.size()) {
       node[i] = corner_nodes[i];
     } else {
       node[i] = static_cast<int>(mesh.points.size());
-      mesh.points.emplace_back(result.pointlist[3 * i], result.pointlist[3 * i + 1], result.pointlist[3 * i + 2]);
+      mesh.points.push_back(result.points[i]);
     }
   }
-  std::vector<std::array<int, 4>> tets(result.numberoftetrahedra);
-  for (int t = 0; t < result.numberoftetrahedra; ++t)
-    for (int k = 0; k < 4; ++k) tets[t][k] = node[result.tetrahedronlist[result.numberofcorners * t + k]];
+  std::vector<std::array<int, 4>> tets(result.tets.size());
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) tets[t][k] = node[result.tets[t][k]];
   std::vector<char> removed(tets.size(), 0);
   if (front_is_boundary) removed = tets_flat_on_front(tets, mesh.points, inner);
   out.peeled = static_cast<std::size_t>(std::count(removed.begin(), removed.end(), 1));

@@ -52,6 +52,14 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
 /// 0.11); 2 leaves a margin of 6 and bounds the time a non-ending refinement takes.
 inline constexpr double kSteinerPerTet = 2.0;
 
+/// How long TetGen may take (it runs in a child process, see run_tetgen): kTetGenSeconds plus
+/// kTetGenSecondsPerPoint per front corner node and per point it may add. Its boundary recovery
+/// can loop: on the front of a 500 × 2 bar whose surface kept nearly flat, nearly touching faces
+/// (tests/data/tetgen_loop_front.off) it was still flipping after 5 minutes, and after 30 s with
+/// its flips bounded (fliplinklevel 1 or 3, flipstarsize 10 to 1000). A sound front takes about
+/// 5e-6 s per point of that bound (the flange: 0.11 s for 3711 + 16500), 20 times under it.
+inline constexpr double kTetGenSeconds = 60, kTetGenSecondsPerPoint = 1e-4;
+
 /// Interior dihedral angle above which a tet with two faces on a boundary front is left out.
 inline constexpr double kFlatDihedral = 160.0;
 

@@ -15,6 +15,7 @@ add_executable(plaster_tests
   test_self_check.cpp
   test_optimise.cpp
   test_collisions.cpp
+  test_tetgen_process.cpp
   test_void_fill.cpp
   test_layers.cpp
   test_feature_curves.cpp

@@ -11,6 +11,7 @@
 #include "mesher/core/point_text.h"
 #include "mesher/core/quality.h"
 #include "mesher/mesh_pipeline.h"
+#include "mesher/tetgen_process.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -124,6 +125,7 @@ Action add_mesh_command(CLI::App& app) {
       ->check(writable_file());
   sub->add_flag("-q,--quiet", o->quiet, "no progress or summary on stderr");
   return [o] {
+    mesher::start_tetgen_process();  // while this process is small (see its header)
     const auto start = std::chrono::steady_clock::now();
     const bool show = !o->quiet && isatty(fileno(stderr));
     const auto progress = [&](const std::string& stage, double fraction) {
