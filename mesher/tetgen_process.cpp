@@ -227,7 +227,8 @@ TetGenOutput run_tetgen(const TetGenInput& in, const std::string& switches, doub
     throw MeshingFailure(failed + fmt::format("it stopped on signal {} ({}){}", WTERMSIG(status),
                                               strsignal(WTERMSIG(status)),
                                               WTERMSIG(status) == SIGABRT ? ", one of its own assertions" : ""));
-  throw MeshingFailure(failed + "its process ended without a result");
+  throw MeshingFailure(failed +
+                       fmt::format("its process ended with exit status {} and no result", WEXITSTATUS(status)));
 }
 
 }  // namespace plaster::mesher

@@ -37,6 +37,13 @@ std::string failure(const Run& run) {
   return "";
 }
 
+#ifdef __SANITIZE_ADDRESS__
+// AddressSanitizer catches the child's segfault, reports it and exits with status 1.
+const std::string kSegfault = "its process ended with exit status 1 and no result";
+#else
+const std::string kSegfault = "it stopped on signal 11 (Segmentation fault)";
+#endif
+
 const mesher::TetGenInput kTetrahedron{
     {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}, {}};
 }  // namespace
@@ -66,8 +73,7 @@ TEST(TetGenProcess, TetGenCrashingIsAnErrorNamingTheSignal) {
   for (const auto& t : kTetrahedron.triangles) crossing.triangles.push_back({t[0] + 4, t[1] + 4, t[2] + 4});
   for (const auto& [in, name] : {std::pair{mesher::TetGenInput{}, "empty"}, {crossing, "two"}}) {
     message = failure([&] { mesher::run_tetgen(in, "pYQ", 60, name); });
-    EXPECT_EQ(message,
-              std::string(name) + ": TetGen could not fill the void: it stopped on signal 11 (Segmentation fault)");
+    EXPECT_EQ(message, std::string(name) + ": TetGen could not fill the void: " + kSegfault);
   }
   EXPECT_EQ(mesher::run_tetgen(kTetrahedron, "pYQ", 10, "tet").tets.size(), 1u);
 }
