@@ -5,6 +5,7 @@
 #include "mesher/core/quality.h"
 #include "tests/support/random_hex.h"
 #include "tests/support/run_command.h"
+#include "tests/support/thrown.h"
 #include "tests/support/vtk_reference.h"
 
 #include <gtest/gtest.h>
@@ -37,16 +38,6 @@ long euler_characteristic(const SurfaceMesh& m) {
 }
 
 // The message of the InputError that `read` throws, or "no InputError".
-template <class Read>
-std::string input_error(const Read& read) {
-  try {
-    read();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no InputError";
-}
-
 bool is_closed(const SurfaceMesh& m) {
   for (auto h : m.halfedges())
     if (m.is_boundary(h)) return false;
@@ -108,7 +99,9 @@ TEST(HexMeshIo, OtherCellTypesAreCountedNotDropped) {
 }
 
 TEST(HexMeshIo, ReadErrorsNameTheDefect) {
-  const auto message = [](const fs::path& p) { return input_error([&] { io::read_hex_mesh(p); }); };
+  const auto message = [](const fs::path& p) {
+    return test::thrown_message<InputError>([&] { io::read_hex_mesh(p); });
+  };
   EXPECT_NE(message(test::scratch("missing.vtu")).find("no such file"), std::string::npos);
   write_text(test::scratch("empty.vtu"), "");
   EXPECT_NE(message(test::scratch("empty.vtu")).find("empty file"), std::string::npos);
@@ -206,7 +199,7 @@ TEST(SurfaceIo, WriteThenReadKeepsEveryDigitOfAPartFarFromTheOrigin) {
 }
 
 TEST(SurfaceIo, ReadErrorsNameTheDefect) {
-  const auto message = [](const fs::path& p) { return input_error([&] { io::read_surface(p); }); };
+  const auto message = [](const fs::path& p) { return test::thrown_message<InputError>([&] { io::read_surface(p); }); };
   EXPECT_NE(message(test::scratch("missing.stl")).find("no such file"), std::string::npos);
   write_text(test::scratch("empty.stl"), "");
   EXPECT_NE(message(test::scratch("empty.stl")).find("empty file"), std::string::npos);

@@ -5,6 +5,7 @@
 #include "io/surface_io.h"
 #include "mesher/core/error.h"
 #include "tests/support/run_command.h"
+#include "tests/support/thrown.h"
 
 #include <gtest/gtest.h>
 
@@ -26,17 +27,6 @@ mesher::TetGenInput tetgen_input(const SurfaceMesh& surface) {
   return in;
 }
 
-// The message of the MeshingFailure `run` throws, or "" when it throws none.
-template <class Run>
-std::string failure(const Run& run) {
-  try {
-    run();
-  } catch (const MeshingFailure& e) {
-    return e.what();
-  }
-  return "";
-}
-
 #ifdef __SANITIZE_ADDRESS__
 // AddressSanitizer catches the child's segfault, reports it and exits with status 1.
 const std::string kSegfault = "its process ended with exit status 1 and no result";
@@ -52,7 +42,7 @@ TEST(TetGenProcess, AFrontWhoseBoundaryRecoveryLoopsIsStoppedAtTheDeadline) {
   // tests/data/tetgen_loop_front.off: in-process, TetGen was still flipping after 5 minutes.
   const mesher::TetGenInput loop = tetgen_input(io::read_surface(test::source("tests/data/tetgen_loop_front.off")));
   const auto start = std::chrono::steady_clock::now();
-  const std::string message = failure([&] { mesher::run_tetgen(loop, "pYQ", 2, "bar"); });
+  const std::string message = test::thrown_message<MeshingFailure>([&] { mesher::run_tetgen(loop, "pYQ", 2, "bar"); });
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30);
   EXPECT_EQ(message.find("bar: TetGen could not fill the void: it had not finished after 2 s"), 0u) << message;
   // The stopped process is replaced.
@@ -65,14 +55,14 @@ TEST(TetGenProcess, TetGenCrashingIsAnErrorNamingTheSignal) {
   // gives it: it checks its fronts for those first). Each is an error, and the next run works.
   const mesher::TetGenInput flat{
       {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 2}, {1, 3, 2}, {0, 2, 1}, {1, 2, 3}}, {}};
-  std::string message = failure([&] { mesher::run_tetgen(flat, "pYQ", 60, "flat"); });
+  std::string message = test::thrown_message<MeshingFailure>([&] { mesher::run_tetgen(flat, "pYQ", 60, "flat"); });
   EXPECT_EQ(message,
             "flat: TetGen could not fill the void: it stopped on signal 6 (Aborted), one of its own assertions");
   mesher::TetGenInput crossing = kTetrahedron;
   for (const Vec3& p : kTetrahedron.points) crossing.points.push_back(p + Vec3(0.3, 0.3, 0.3));
   for (const auto& t : kTetrahedron.triangles) crossing.triangles.push_back({t[0] + 4, t[1] + 4, t[2] + 4});
   for (const auto& [in, name] : {std::pair{mesher::TetGenInput{}, "empty"}, {crossing, "two"}}) {
-    message = failure([&] { mesher::run_tetgen(in, "pYQ", 60, name); });
+    message = test::thrown_message<MeshingFailure>([&] { mesher::run_tetgen(in, "pYQ", 60, name); });
     EXPECT_EQ(message, std::string(name) + ": TetGen could not fill the void: " + kSegfault);
   }
   EXPECT_EQ(mesher::run_tetgen(kTetrahedron, "pYQ", 10, "tet").tets.size(), 1u);
