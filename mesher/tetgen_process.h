@@ -35,6 +35,7 @@ void start_tetgen_process();
 /// …" with TetGen's reason when it reports an error, with the signal when the child stops on one
 /// (TetGen's assertions abort), and when it has not finished after `seconds` (it is then
 /// killed; the next call starts another). The child's memory is its own, whatever TetGen does.
+/// One child serves one call at a time: not for concurrent calls.
 TetGenOutput run_tetgen(const TetGenInput& in, const std::string& switches, double seconds, const std::string& name);
 
 }  // namespace plaster::mesher
