@@ -136,7 +136,7 @@ VoidFill fill_void(HexMesh& mesh, const front::Front& inner, const std::string& 
   TetGenInput in;
   for (int v : corner_nodes) in.points.push_back(mesh.points[v]);
   for (const auto& c : inner.corners) in.triangles.push_back({local[c[0]], local[c[1]], local[c[2]]});
-  in.holes = holes;
+  in.holes = std::move(holes);
   // Volume bound: a regular tet of twice the front's edge length, l³/(6√2) with l = 2 ē (tets
   // at the front stay front-sized; the interior coarsens, which raises the share of good layer
   // hexes). Quality: radius-edge 1.3 and dihedral ≥ 15°, then TetGen's optimisation (O7/7):
