@@ -272,11 +272,15 @@ void check_scale(const std::vector<Point>& points, const std::vector<Polygon>& p
 // neighbours, so a sound part was refused as self-intersecting. In a closed, oriented triangle
 // soup, CGAL's remove_degenerate_faces flips the longest edge of each (its neighbour is then
 // split at the middle corner) or removes the middle corner where it has three faces, which
-// leaves the surface where it was. Returns how many there were, 0 for a soup with other polygons
+// leaves the surface where it was. Returns how many it removed, 0 for a soup with other polygons
 // (left as it is); any it cannot remove are refused later, as self-intersections.
 std::size_t remove_zero_area_triangles(std::vector<Point>& points, std::vector<Polygon>& polygons) {
-  std::size_t flat = 0;
-  for (const Polygon& f : polygons) flat += f.size() == 3 && CGAL::collinear(points[f[0]], points[f[1]], points[f[2]]);
+  const auto zero_area = [&] {
+    std::size_t n = 0;
+    for (const Polygon& f : polygons) n += f.size() == 3 && CGAL::collinear(points[f[0]], points[f[1]], points[f[2]]);
+    return n;
+  };
+  const std::size_t flat = zero_area();
   if (flat == 0 || !std::all_of(polygons.begin(), polygons.end(), [](const Polygon& f) { return f.size() == 3; }))
     return 0;
   CGAL::Surface_mesh<Point> m;
@@ -286,7 +290,7 @@ std::size_t remove_zero_area_triangles(std::vector<Point>& points, std::vector<P
   points.clear();
   polygons.clear();
   CGAL::Polygon_mesh_processing::polygon_mesh_to_polygon_soup(m, points, polygons);
-  return flat;
+  return flat - zero_area();
 }
 }  // namespace
 
