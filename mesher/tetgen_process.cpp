@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <tetgen.h>
@@ -178,6 +179,7 @@ void start_tetgen_process() {
   int fds[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
     throw Failure(fmt::format("cannot start TetGen's process: no socket ({})", std::strerror(errno)));
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
@@ -185,6 +187,9 @@ void start_tetgen_process() {
     throw Failure(fmt::format("cannot start TetGen's process: {}", std::strerror(errno)));
   }
   if (pid == 0) {
+    // Killed with its parent: a parent stopped by a signal (`timeout`, SIGKILL) would otherwise
+    // leave TetGen looping on an orphan, as a killed test left it on the bar's front.
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(1);
     ::close(fds[0]);
     serve(fds[1]);
   }

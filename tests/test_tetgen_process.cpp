@@ -10,6 +10,14 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace plaster;
 
@@ -47,6 +55,48 @@ TEST(TetGenProcess, AFrontWhoseBoundaryRecoveryLoopsIsStoppedAtTheDeadline) {
   EXPECT_EQ(message.find("bar: TetGen could not fill the void: it had not finished after 2 s"), 0u) << message;
   // The stopped process is replaced.
   EXPECT_EQ(mesher::run_tetgen(kTetrahedron, "pYQ", 10, "tet").tets.size(), 1u);
+}
+
+namespace {
+// Processes other than this one running this test binary with the same arguments: forks of it.
+int forks_of_this_process() {
+  const auto cmdline = [](const std::filesystem::path& proc) {
+    std::ifstream in(proc / "cmdline", std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string own = cmdline("/proc/self");
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename();
+    if (pid.find_first_not_of("0123456789") == std::string::npos && pid != std::to_string(::getpid()) &&
+        cmdline(entry.path()) == own)
+      ++n;
+  }
+  return n;
+}
+}  // namespace
+
+TEST(TetGenProcess, TetGenDiesWithItsParent) {
+  // A plaster killed while TetGen loops (by `timeout`, or SIGKILL) must not leave it running.
+  ASSERT_EQ(forks_of_this_process(), 0);
+  const mesher::TetGenInput loop = tetgen_input(io::read_surface(test::source("tests/data/tetgen_loop_front.off")));
+  const pid_t parent = ::fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {
+    try {
+      mesher::run_tetgen(loop, "pYQ", 600, "bar");
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // its TetGen child is looping by now
+  EXPECT_EQ(forks_of_this_process(), 2);
+  ::kill(parent, SIGKILL);
+  ::waitpid(parent, nullptr, 0);
+  int left = 2;
+  for (int i = 0; i < 50 && (left = forks_of_this_process()) > 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(left, 0);
 }
 
 TEST(TetGenProcess, TetGenCrashingIsAnErrorNamingTheSignal) {
