@@ -8,6 +8,9 @@
 
 namespace plaster {
 
+namespace {
+// The floats' spacing at the farthest coordinate of `points` when all are floats and it is over
+// 1e-4 of their bounding box's diagonal, else 0.
 double coarse_float_spacing(const std::vector<Vec3>& points) {
   if (points.empty()) return 0;
   Vec3 lo = points[0], hi = points[0];
@@ -21,6 +24,7 @@ double coarse_float_spacing(const std::vector<Vec3>& points) {
   const double spacing = std::nextafter(at, std::numeric_limits<float>::infinity()) - at;
   return spacing > 1e-4 * (hi - lo).norm() ? spacing : 0;
 }
+}  // namespace
 
 std::string coarse_float_hint(const std::vector<Vec3>& points) {
   const double spacing = coarse_float_spacing(points);

@@ -8,14 +8,10 @@
 
 namespace plaster {
 
-/// Where every coordinate of `points` is a float (binary STL stores them so) and the part lies
-/// far from the origin for its size — the floats' spacing at its farthest coordinate over 1e-4
-/// of its bounding box's diagonal (a sphere of radius 1.25 at (1e6, 2e6, −3e6): 0.25) —, that
-/// spacing; otherwise 0.
-double coarse_float_spacing(const std::vector<Vec3>& points);
-
 /// For an input refused for crossing or degenerate faces: "; its coordinates are floats …, S
-/// apart that far from the origin: export …" when coarse_float_spacing(points) is S > 0, else "".
+/// apart that far from the origin: export …" where every coordinate of `points` is a float
+/// (binary STL stores them so) and their spacing S at the farthest coordinate is over 1e-4 of the
+/// bounding box's diagonal (a sphere of radius 1.25 at (1e6, 2e6, −3e6): 0.25); else "".
 std::string coarse_float_hint(const std::vector<Vec3>& points);
 
 }  // namespace plaster
