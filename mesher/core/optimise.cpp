@@ -110,6 +110,18 @@ Lanes3 cross(const Lanes3& u, const Lanes3& w) {
 }
 Lanes dot(const Lanes3& u, const Lanes3& w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; }
 
+// Four unused lanes: unit cube corners, which score as perfect and are masked out of the sums.
+// Copied in whole where a star needs another FourCorners: value-initialising one and then
+// filling it took a quarter of the gather's time (a `rep stos` of its 448 bytes).
+const FourCorners kUnusedLanes = [] {
+  FourCorners f;
+  for (int s = 0; s < 4; ++s)
+    for (int k = 0; k < 3; ++k) f.points[s][k] = broadcast(s == k + 1 ? 1.0 : 0.0);
+  f.column = LaneMask{} - 2;
+  f.used = LaneMask{};
+  return f;
+}();
+
 // Fills `star` (reusing its storage) with the moving corners of v in each of `hexes`.
 void gather_node_star(const HexMesh& mesh, std::span<const int> hexes, int v, NodeStar& star) {
   star.clear();
@@ -119,11 +131,7 @@ void gather_node_star(const HexMesh& mesh, std::span<const int> hexes, int v, No
     const int local = static_cast<int>(std::find(h.begin(), h.end(), v) - h.begin());
     for (const MovingCorner& m : kMovingCorners[local]) {
       if (lane == 4) {
-        FourCorners& f = star.emplace_back();
-        for (int s = 0; s < 4; ++s)
-          for (int k = 0; k < 3; ++k) f.points[s][k] = broadcast(s == k + 1 ? 1.0 : 0.0);
-        f.column = LaneMask{} - 2;
-        f.used = LaneMask{};
+        star.push_back(kUnusedLanes);
         lane = 0;
       }
       FourCorners& f = star.back();
