@@ -1,11 +1,12 @@
-// Void fill: which tets lie flat on a boundary front and are left out of the split; split hexes
-// that surface nodes inverted or flattened.
+// Void fill: the split of a regular tet; which tets lie flat on a boundary front and are left
+// out of the split; split hexes that surface nodes inverted or flattened; TetGen's point limit.
 #include "mesher/void_fill.h"
 
 #include "front/layers.h"
 #include "front/prepare_surface.h"
 #include "io/surface_io.h"
 #include "mesher/core/error.h"
+#include "mesher/core/hex_element.h"
 #include "mesher/core/quality.h"
 #include "mesher/mesh_pipeline.h"
 #include "mesher/self_check.h"
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <regex>
@@ -159,6 +161,55 @@ TEST(VoidFill, SplitHexesThatSurfaceNodesFlattenGetThemBackOnTheirTriangles) {
   const Vec3 kept = poor.points[node];
   EXPECT_EQ(mesher::flatten_front_nodes_of_poor_hexes(poor, f, 0), 0u);
   EXPECT_EQ(poor.points[node], kept);
+}
+
+TEST(VoidFill, ARegularTetrahedronSplitsIntoHexesOfScaledJacobianOneOverRootTwo) {
+  // The front of one regular tetrahedron, its mid and centre nodes at the edge midpoints and
+  // centroids: TetGen keeps the tet as it is (it meets every bound), and its 4 hexes are the best
+  // a split tet gives. Each has its worst corner at the tet's vertex, three edges at 60° to one
+  // another: scaled Jacobian √(1 − 3 cos² 60° + 2 cos³ 60°) = 1/√2, and κ there √(3 · 4.5) (the
+  // Gram matrix of unit edges at 60° has eigenvalues 2, ½, ½). The mean corner κ of such a hex,
+  // 3.547 (computed with numpy's inverse), is the lowest a tet-split core can have on average.
+  HexMesh mesh;
+  mesh.points = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  front::Front f;
+  std::map<std::pair<int, int>, int> mid_of;
+  const auto mid = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    if (const auto it = mid_of.find(key); it != mid_of.end()) return it->second;
+    mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[b]));
+    return mid_of[key] = static_cast<int>(mesh.points.size()) - 1;
+  };
+  for (int apex = 0; apex < 4; ++apex) {
+    std::array<int, 3> c{};
+    for (int k = 0, n = 0; k < 4; ++k)
+      if (k != apex) c[n++] = k;
+    const Vec3 &a = mesh.points[c[0]], &b = mesh.points[c[1]], &d = mesh.points[c[2]];
+    if ((b - a).cross(d - a).dot(a - mesh.points[apex]) < 0) std::swap(c[1], c[2]);  // outward
+    f.corners.push_back(c);
+    f.mids.push_back({mid(c[0], c[1]), mid(c[1], c[2]), mid(c[2], c[0])});
+    mesh.points.push_back((mesh.points[c[0]] + mesh.points[c[1]] + mesh.points[c[2]]) / 3);
+    f.centres.push_back(static_cast<int>(mesh.points.size()) - 1);
+    f.feature.push_back({1, 1, 1});
+  }
+  const mesher::VoidFill fill = mesher::fill_void(mesh, f, "tet");
+  ASSERT_EQ(fill.tetrahedra, 1u) << fill.switches;
+  EXPECT_EQ(fill.steiner_points, 0u);
+  ASSERT_EQ(mesh.hexes.size(), 4u);
+  for (std::size_t c = 0; c < mesh.hexes.size(); ++c) {
+    const HexPoints x = hex_points(mesh, c);
+    EXPECT_NEAR(hex_scaled_jacobian(x), 1 / std::sqrt(2.0), 1e-12) << "hex " << c;
+    double lowest_kappa = 1e300, highest_kappa = 0;
+    for (int k = 0; k < 8; ++k) {
+      const double kappa = corner_condition_number(corner_jacobian(x, k));
+      lowest_kappa = std::min(lowest_kappa, kappa), highest_kappa = std::max(highest_kappa, kappa);
+    }
+    EXPECT_NEAR(highest_kappa, std::sqrt(13.5), 1e-9) << "hex " << c;
+    EXPECT_GT(lowest_kappa, 3.4);
+  }
+  const QualitySummary q = summarize_quality(mesh);
+  EXPECT_NEAR(q.mean_scaled_jacobian, 1 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(q.mean_corner_condition, 3.547, 1e-3);
 }
 
 TEST(VoidFill, TetGensRefinementStopsAtItsLimitOfAddedPoints) {
