@@ -165,11 +165,11 @@ TEST(VoidFill, SplitHexesThatSurfaceNodesFlattenGetThemBackOnTheirTriangles) {
 
 TEST(VoidFill, ARegularTetrahedronSplitsIntoHexesOfScaledJacobianOneOverRootTwo) {
   // The front of one regular tetrahedron, its mid and centre nodes at the edge midpoints and
-  // centroids: TetGen keeps the tet as it is (it meets every bound), and its 4 hexes are the best
-  // a split tet gives. Each has its worst corner at the tet's vertex, three edges at 60° to one
-  // another: scaled Jacobian √(1 − 3 cos² 60° + 2 cos³ 60°) = 1/√2, and κ there √(3 · 4.5) (the
-  // Gram matrix of unit edges at 60° has eigenvalues 2, ½, ½). The mean corner κ of such a hex,
-  // 3.547 (computed with numpy's inverse), is the lowest a tet-split core can have on average.
+  // centroids: TetGen keeps the tet as it is (it meets every bound) and splits it into 4 equal
+  // hexes. Each has its worst corner at the tet's vertex, three edges at 60° to one another:
+  // scaled Jacobian √(1 − 3 cos² 60° + 2 cos³ 60°) = 1/√2, and κ there √(3 · 4.5) (the Gram
+  // matrix of unit edges at 60° has eigenvalues 2, ½, ½). Their mean corner κ, 3.547 (computed
+  // with numpy's inverse), is what a core of regular tets would average; TetGen's are less regular.
   HexMesh mesh;
   mesh.points = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
   front::Front f;

@@ -111,8 +111,8 @@ Lanes3 cross(const Lanes3& u, const Lanes3& w) {
 Lanes dot(const Lanes3& u, const Lanes3& w) { return u[0] * w[0] + u[1] * w[1] + u[2] * w[2]; }
 
 // Four unused lanes: unit cube corners, which score as perfect and are masked out of the sums.
-// Copied in whole where a star needs another FourCorners: value-initialising one and then
-// filling it took a quarter of the gather's time (a `rep stos` of its 448 bytes).
+// Copied in whole where a star needs another FourCorners: value-initialising one (a `rep stos`
+// of its 448 bytes, 14% of the gather's samples on the flange) and then filling it cost more.
 const FourCorners kUnusedLanes = [] {
   FourCorners f;
   for (int s = 0; s < 4; ++s)
