@@ -24,28 +24,37 @@ occ=/usr/share/opencascade/data/stl
 occ_cad=/usr/share/opencascade/data
 mkdir -p "$work"
 cd "$work" || exit 1
+# Tessellates a CAD file into an STL with gmsh (arguments: the file, options, -o OUT). Up to 3
+# tries: gmsh crashes on some files only now and then (OpenCASCADE's MODERN_Table_1.brep: a
+# segfault in 2 of 6 runs), which made the part set differ between runs. In a subshell that
+# does not exec gmsh, so that a crash leaves no job message.
+tessellate() {
+  local try
+  for try in 1 2 3; do
+    (timeout 120 gmsh -2 "$@" -format stl -v 0; exit $?) > /dev/null 2>&1 && return 0
+  done
+  return 1
+}
 # The .geo demos import the STEP files next to them, so all are copied (unzipped) here first.
 cp "$demos"/*.geo .
 for f in "$demos"/*.gz; do zcat "$f" > "$(basename "${f%.gz}")"; done
 for src in *.geo *.step *.stp; do
-  [ -e "$src" ] && timeout 120 gmsh -2 "$src" -format stl -o "${src%.*}.stl" -v 0 > /dev/null 2>&1
+  [ -e "$src" ] && tessellate "$src" -o "${src%.*}.stl"
 done
 # A part drawn at several edge sizes lists them in a line "// edge: …" (its parameter `edge`).
 for f in "$here"/cad_parts/*.geo; do
   name=cad_$(basename "${f%.geo}")
   edges=$(sed -n 's|^// edge: ||p' "$f")
   if [ -z "$edges" ]; then
-    timeout 120 gmsh -2 "$f" -format stl -o "$name.stl" -v 0 > /dev/null 2>&1
+    tessellate "$f" -o "$name.stl"
   fi
   for e in $edges; do
-    timeout 120 gmsh -2 "$f" -setnumber edge "$e" -format stl -o "${name}_$e.stl" -v 0 > /dev/null 2>&1
+    tessellate "$f" -setnumber edge "$e" -o "${name}_$e.stl"
   done
 done
 for f in "$occ"/*.stl; do [ -e "$f" ] && cp "$f" "occ_$(basename "$f")"; done
 for f in "$occ_cad"/occ/*.brep "$occ_cad"/step/*.step "$occ_cad"/iges/*.iges; do
-  # In a subshell that does not exec gmsh, so that gmsh crashing on a file (2 of them) leaves
-  # no job message.
-  [ -e "$f" ] && (timeout 120 gmsh -2 "$f" -format stl -o "occ_$(basename "${f%.*}")_${f##*.}.stl" -v 0; true) > /dev/null 2>&1
+  [ -e "$f" ] && tessellate "$f" -o "occ_$(basename "${f%.*}")_${f##*.}.stl"
 done
 /usr/bin/python3 "$here/organic_parts.py" . || echo "organic_parts.py failed (needs python3-vtk9)"
 printf '%-28s %4s %8s %6s %7s %7s %7s %7s %9s %8s %7s\n' part exit hexes layers min_sj ceiling mean_sj kappa dist/diag vol_err seconds
