@@ -29,8 +29,7 @@ cd "$work" || exit 1
 # segfault in 2 of 6 runs), which made the part set differ between runs. In a subshell that
 # does not exec gmsh, so that a crash leaves no job message.
 tessellate() {
-  local try
-  for try in 1 2 3; do
+  for _ in 1 2 3; do
     (timeout 120 gmsh -2 "$@" -format stl -v 0; exit $?) > /dev/null 2>&1 && return 0
   done
   return 1
