@@ -170,28 +170,15 @@ TEST(VoidFill, ARegularTetrahedronSplitsIntoHexesOfScaledJacobianOneOverRootTwo)
   // scaled Jacobian √(1 − 3 cos² 60° + 2 cos³ 60°) = 1/√2, and κ there √(3 · 4.5) (the Gram
   // matrix of unit edges at 60° has eigenvalues 2, ½, ½). Their mean corner κ, 3.547 (computed
   // with numpy's inverse), is what a core of regular tets would average; TetGen's are less regular.
+  SurfaceMesh tet;
+  std::vector<SurfaceMesh::VertexHandle> v;
+  for (const Vec3& p : {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)})
+    v.push_back(tet.add_vertex({p.x(), p.y(), p.z()}));
+  for (const auto& [a, b, c] : {std::array{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}}) tet.add_face(v[a], v[b], v[c]);
+  front::SurfaceOptions o;
+  o.remesh = false;
   HexMesh mesh;
-  mesh.points = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
-  front::Front f;
-  std::map<std::pair<int, int>, int> mid_of;
-  const auto mid = [&](int a, int b) {
-    const auto key = std::minmax(a, b);
-    if (const auto it = mid_of.find(key); it != mid_of.end()) return it->second;
-    mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[b]));
-    return mid_of[key] = static_cast<int>(mesh.points.size()) - 1;
-  };
-  for (int apex = 0; apex < 4; ++apex) {
-    std::array<int, 3> c{};
-    for (int k = 0, n = 0; k < 4; ++k)
-      if (k != apex) c[n++] = k;
-    const Vec3 &a = mesh.points[c[0]], &b = mesh.points[c[1]], &d = mesh.points[c[2]];
-    if ((b - a).cross(d - a).dot(a - mesh.points[apex]) < 0) std::swap(c[1], c[2]);  // outward
-    f.corners.push_back(c);
-    f.mids.push_back({mid(c[0], c[1]), mid(c[1], c[2]), mid(c[2], c[0])});
-    mesh.points.push_back((mesh.points[c[0]] + mesh.points[c[1]] + mesh.points[c[2]]) / 3);
-    f.centres.push_back(static_cast<int>(mesh.points.size()) - 1);
-    f.feature.push_back({1, 1, 1});
-  }
+  const front::Front f = front::make_front(front::prepare_surface(tet, o, "tet"), mesh.points);
   const mesher::VoidFill fill = mesher::fill_void(mesh, f, "tet");
   ASSERT_EQ(fill.tetrahedra, 1u) << fill.switches;
   EXPECT_EQ(fill.steiner_points, 0u);
