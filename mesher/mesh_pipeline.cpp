@@ -250,10 +250,16 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kGoalMinimum) {
     const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
     const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;
-    base.warnings.push_back(fmt::format(
-        "{}: its sharpest feature {} is {:.1f}° at {}: no hex mesh whose boundary follows the feature curves has a "
-        "minimum scaled Jacobian above sin {:.1f}° = {:.3f}",
-        name, edge ? "edge" : "corner", sharpest.degrees, point_text(sharpest.at, 4), sharpest.degrees, ceiling));
+    if (base.sharpest.cone.scaled_jacobian == ceiling)  // a point no angle tells of (a pencil's tip)
+      base.warnings.push_back(fmt::format(
+          "{}: its faces at the feature corner {} fit in a narrow cone: no hex mesh whose boundary follows the "
+          "feature curves has a minimum scaled Jacobian above {:.3f} (the most three unit edges in that cone span)",
+          name, point_text(base.sharpest.cone.at, 4), ceiling));
+    else
+      base.warnings.push_back(fmt::format(
+          "{}: its sharpest feature {} is {:.1f}° at {}: no hex mesh whose boundary follows the feature curves has a "
+          "minimum scaled Jacobian above sin {:.1f}° = {:.3f}",
+          name, edge ? "edge" : "corner", sharpest.degrees, point_text(sharpest.at, 4), sharpest.degrees, ceiling));
   }
   base.input_volume = surface.volume;
   base.bounding_diagonal = front::bounding_diagonal(input);

@@ -69,9 +69,9 @@ struct MeshResult {
   /// front::scaled_jacobian_ceiling of the features a mesh would follow with those short curves
   /// treated as smooth (what that remedy can reach at most)
   double ceiling_without_short_curves = 1;
-  /// The sharpest edge and corner of the prepared surface's sharp edges along the input's feature
-  /// curves, which the mesh follows: its minimum scaled Jacobian is at most
-  /// front::scaled_jacobian_ceiling of them.
+  /// The sharpest edge and corner, and the narrowest corner cone, of the prepared surface's sharp
+  /// edges along the input's feature curves, which the mesh follows: its minimum scaled Jacobian
+  /// is at most front::scaled_jacobian_ceiling of them.
   front::SharpestFeatures sharpest;
   double size = 0;                      ///< the h used
   VoidFill core;

@@ -2,6 +2,7 @@
 // independent checker (VTK's reader and Verdict, face sharing counted in this file).
 #include "front/prepare_surface.h"
 #include "io/surface_io.h"
+#include "mesher/core/surface_mesh.h"
 #include "tests/support/cad_exports.h"
 #include "tests/support/run_command.h"
 #include "tests/support/vtk_reference.h"
@@ -771,6 +772,31 @@ TEST(MeshCommand, TheCeilingCountsOnlyTheFeatureCurvesTheMeshFollows) {
   const Independent ind = check_file(out);
   expect_valid(ind);
   EXPECT_LE(ind.min_sj, j["surface"]["scaled_jacobian_ceiling"].get<double>());
+}
+
+TEST(MeshCommand, APyramidsNarrowTipCapsItsMeshAtWhatThreeEdgesInItsConeSpan) {
+  // A triangular pyramid 12 high, its side edges at atan(1/3) = 18.4° from its axis (a pencil's
+  // point), at h 2: its tip's faces meet at 26.6°, which sin 26.6° = 0.447 would allow, but every
+  // hex corner at the tip has its edges in the tip's cone, and three unit vectors there span at
+  // most what its edges do: (3√3 / 2) sin² 18.4° cos 18.4° = 0.246. The split hex at the tip has
+  // the tip's three edges as its own, so the mesh reaches that, and no more.
+  const double half_angle = std::atan(1.0 / 3), radius = 12 * std::tan(half_angle);
+  std::vector<Vec3> points{{0, 0, 12}};
+  for (int i = 0; i < 3; ++i)
+    points.emplace_back(radius * std::cos(2 * M_PI * i / 3), radius * std::sin(2 * M_PI * i / 3), 0);
+  const fs::path input = test::scratch("pyramid.off");
+  io::write_surface(input, triangle_surface(points, {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}}));
+  const auto [r, out, j] = run_mesh(input.string(), "--size 2 -q", "pyramid");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double cone = 1.5 * std::sqrt(3.0) * std::pow(std::sin(half_angle), 2) * std::cos(half_angle);
+  const nlohmann::json& tip = j["surface"]["narrowest_corner_cone"];
+  EXPECT_NEAR(tip["scaled_jacobian_ceiling"].get<double>(), cone, 1e-12);
+  EXPECT_NEAR(j["surface"]["scaled_jacobian_ceiling"].get<double>(), cone, 1e-12);
+  EXPECT_NEAR(tip["at"][2].get<double>(), 12, 1e-12);
+  EXPECT_NE(j["warnings"].dump().find("(0, 0, 12) fit in a narrow cone"), std::string::npos) << j["warnings"].dump();
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  EXPECT_NEAR(ind.min_sj, cone, 1e-9);
 }
 
 TEST(MeshCommand, ABlockPoorAtItsNarrowChamfersIsMeshedAgainWithItsSurfaceRefinedThere) {

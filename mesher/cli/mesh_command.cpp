@@ -48,8 +48,9 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
   j["input"] = input;
   j["output"] = output;
   j["size"] = r.size;
-  // The sharpest feature edge and corner (null where there is none) and the minimum scaled
-  // Jacobian they allow: how far this mesh's minimum is from what the part's shape permits.
+  // The sharpest feature edge and corner, the narrowest corner cone (null where there is none)
+  // and the minimum scaled Jacobian they allow: how far this mesh's minimum is from what the
+  // part's shape permits.
   const auto feature_angle = [](const front::FeatureAngle& a) {
     return a.degrees < 360 ? nlohmann::json{{"degrees", a.degrees}, {"at", {a.at.x(), a.at.y(), a.at.z()}}}
                            : nlohmann::json(nullptr);
@@ -58,6 +59,11 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
                   {"feature_edges", r.surface_features},
                   {"sharpest_feature_edge", feature_angle(r.sharpest.edge)},
                   {"sharpest_feature_corner", feature_angle(r.sharpest.corner)},
+                  {"narrowest_corner_cone",
+                   r.sharpest.cone.scaled_jacobian < 1
+                       ? nlohmann::json{{"scaled_jacobian_ceiling", r.sharpest.cone.scaled_jacobian},
+                                        {"at", {r.sharpest.cone.at.x(), r.sharpest.cone.at.y(), r.sharpest.cone.at.z()}}}
+                       : nlohmann::json(nullptr)},
                   {"scaled_jacobian_ceiling", front::scaled_jacobian_ceiling(r.sharpest)}};
   j["front"] = {{"layers", r.hexes_per_layer.size()},
                 {"hexes_per_layer", r.hexes_per_layer},

@@ -8,7 +8,7 @@
 # a heat sink, a cup, a connecting rod, a dome shell, a plate with pin holes… — tessellated the same way),
 # and scan-like organic solids (organic_parts.py: dense
 # marching-cubes surfaces of noisy smooth shapes, one of genus 2). Prints one line per part: exit code, then hexes, layers,
-# min scaled Jacobian and the most its sharpest feature allows (the report's ceiling), mean scaled
+# min scaled Jacobian and the most its sharp features and narrow corners allow (the report's ceiling), mean scaled
 # Jacobian, mean corner κ, boundary distance / diagonal, volume error and seconds from the report
 # (or the message for a refused input), and at the end how many parts reach each of issue 6's
 # goals. Not a test: most demos are open surfaces or assemblies of solids
@@ -87,7 +87,8 @@ reports = [json.load(open(f)) for f in sys.argv[1:]]
 def count(test): return sum(1 for r in reports if test(r))
 allowed = [r for r in reports if r['surface']['scaled_jacobian_ceiling'] >= 0.3]
 print(f"{len(reports)} meshed: min SJ >= 0.3 on {count(lambda r: round(r['min_scaled_jacobian'], 3) >= 0.3)} "
-      f"(of the {len(allowed)} whose sharpest feature allows it), "
+      f"(of the {len(allowed)} whose features allow it; above that ceiling on "
+      f"{count(lambda r: r['min_scaled_jacobian'] > r['surface']['scaled_jacobian_ceiling'] + 1e-9)}), "
       f"mean SJ >= 0.75 on {count(lambda r: r['mean_scaled_jacobian'] >= 0.75)}, "
       f"mean corner kappa <= 3.5 on {count(lambda r: r['mean_corner_condition'] <= 3.5)}, "
       f"boundary <= 0.5% of the diagonal on {count(lambda r: r['check']['boundary_distance_over_diagonal'] <= 0.005)}, "
