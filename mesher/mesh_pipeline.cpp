@@ -250,7 +250,10 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   if (const double ceiling = front::scaled_jacobian_ceiling(base.sharpest); ceiling < kGoalMinimum) {
     const bool edge = base.sharpest.edge.degrees <= base.sharpest.corner.degrees;
     const front::FeatureAngle& sharpest = edge ? base.sharpest.edge : base.sharpest.corner;
-    if (base.sharpest.cone.scaled_jacobian == ceiling)  // a point no angle tells of (a pencil's tip)
+    // A point no angle tells of (a pencil's tip): where its cone allows less than the angles do.
+    // At a wedge's 15° edge the cone of its corner spans sin 15° too, the same to 1e-15.
+    const double by_angles = front::scaled_jacobian_ceiling({base.sharpest.edge, base.sharpest.corner, {}});
+    if (base.sharpest.cone.scaled_jacobian < by_angles - 1e-9)
       base.warnings.push_back(fmt::format(
           "{}: its faces at the feature corner {} fit in a narrow cone: no hex mesh whose boundary follows the "
           "feature curves has a minimum scaled Jacobian above {:.3f} (the most three unit edges in that cone span)",
