@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -473,8 +474,11 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
   std::optional<MeshResult> best;
   MeshOptions best_options = options;  // what made `best` (or `first`)
   std::string warning;
+  std::vector<MeshResult::RemedyTrial> trials;
+  std::size_t best_trial = 0;
   const auto try_remedy = [&](MeshOptions trial, const std::string& label, const std::string& why) {
     trial.max_hexes = replacement_hex_cap(options, first);
+    const auto trial_started = std::chrono::steady_clock::now();
     std::optional<MeshResult> second;
     try {
       second = mesh_at_size(input, on_input, curves, trial, first.size, name,
@@ -486,8 +490,12 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
     } catch (const MeshingFailure&) {  // no valid mesh this way (or too far off)
     } catch (const InputError&) {     // too many hexes this way
     }
+    trials.push_back({label,
+                      second ? second->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
+                      seconds_since(trial_started)});
     const double best_min = (best ? *best : first).optimisation.min_scaled_jacobian_after;
     if (!second || !worth_keeping(*second, best_min, bound)) return;
+    best_trial = trials.size() - 1;
     best = std::move(second);
     best_options = trial;
     warning = why;
@@ -510,8 +518,11 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
   const double seconds = seconds_since(started);
   if (!best) {
     first.seconds.push_back({"remedies", seconds});
+    first.remedy_trials = std::move(trials);
     return first;
   }
+  trials[best_trial].kept = true;
+  best->remedy_trials = std::move(trials);
   best->warnings.push_back(fmt::format("{}: {}: without that the minimum scaled Jacobian was {:.3f}", name, warning,
                                        first_min));
   // The stages' seconds are the kept mesh's; the first mesh's and the other remedy's go here.

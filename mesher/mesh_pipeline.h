@@ -62,6 +62,15 @@ struct MeshResult {
   /// with fewer layers than the front reached, the first entry the full count; empty when none
   /// was tried (see mesh_surface)
   std::vector<std::pair<std::size_t, double>> layer_trials;
+  /// A remedy tried on a poor first mesh (see mesh_surface): what it changed, its mesh's minimum
+  /// scaled Jacobian (NaN: no valid mesh that way, or one over the hex cap), its seconds, and
+  /// whether its mesh is the one kept.
+  struct RemedyTrial {
+    std::string remedy;
+    double min_scaled_jacobian = 0, seconds = 0;
+    bool kept = false;
+  };
+  std::vector<RemedyTrial> remedy_trials;  ///< in the order tried; empty when none was
   std::size_t surface_triangles = 0, surface_features = 0;
   std::size_t close_curve_edges = 0;    ///< front::PreparedSurface::close_curve_edges
   std::size_t sliver_triangles = 0;     ///< front::PreparedSurface::sliver_triangles

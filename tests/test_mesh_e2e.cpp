@@ -170,8 +170,9 @@ MeshRun run_mesh(const std::string& input, const std::string& args, const std::s
 }
 
 // Meshes `input` (run_mesh) and checks that a poor first mesh's remedy was kept: its warning
-// (containing `warned`), the report's "remedies" seconds, and a valid mesh on the input whose
-// minimum scaled Jacobian is over `min_sj`.
+// (containing `warned`), the report's "remedies" seconds and its "remedy_trials", one of them
+// kept and with the mesh's minimum, and a valid mesh on the input whose minimum scaled Jacobian
+// is over `min_sj`.
 // Returns the report (empty if the run failed).
 nlohmann::json expect_remedy_kept(const std::string& input, const std::string& args, const std::string& name,
                                   const std::string& warned, double min_sj) {
@@ -181,6 +182,14 @@ nlohmann::json expect_remedy_kept(const std::string& input, const std::string& a
   const std::string warnings = j["warnings"].dump();
   EXPECT_NE(warnings.find(warned), std::string::npos) << warnings;
   EXPECT_TRUE(j["seconds"].contains("remedies"));
+  int kept = 0;
+  for (const nlohmann::json& trial : j.value("remedy_trials", nlohmann::json::array())) {
+    EXPECT_GT(trial["seconds"].get<double>(), 0);
+    if (!trial["kept"].get<bool>()) continue;
+    ++kept;
+    EXPECT_NEAR(trial["min_scaled_jacobian"].get<double>(), j["min_scaled_jacobian"].get<double>(), 1e-12);
+  }
+  EXPECT_EQ(kept, 1) << j.value("remedy_trials", nlohmann::json()).dump();
   const Independent ind = check_file(out);
   expect_valid(ind);
   EXPECT_GT(ind.min_sj, min_sj);

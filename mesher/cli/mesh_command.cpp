@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -73,6 +74,16 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
     nlohmann::json trials = nlohmann::json::array();
     for (const auto& [layers, min_sj] : r.layer_trials) trials.push_back({{"layers", layers}, {"min_scaled_jacobian", min_sj}});
     j["front"]["layer_trials"] = trials;
+  }
+  if (!r.remedy_trials.empty()) {
+    nlohmann::json trials = nlohmann::json::array();
+    for (const auto& t : r.remedy_trials)
+      trials.push_back({{"remedy", t.remedy},
+                        {"min_scaled_jacobian", std::isnan(t.min_scaled_jacobian) ? nlohmann::json(nullptr)
+                                                                                   : nlohmann::json(t.min_scaled_jacobian)},
+                        {"seconds", t.seconds},
+                        {"kept", t.kept}});
+    j["remedy_trials"] = trials;
   }
   j["regions"] = {{"layers", layer_hexes}, {"core", r.core.hexes}};
   j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches},
