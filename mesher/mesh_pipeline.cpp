@@ -575,6 +575,12 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // Seconds of every size tried and of the one `valid` is from: the others go into the report as
   // "retries" (the stages' seconds are those of the size kept).
   double tried_seconds = 0, valid_seconds = 0;
+  std::vector<MeshResult::SizeTrial> sizes;  // each size tried, for the report
+  std::size_t valid_size = 0;                // the one `valid` is from
+  // A message without the file name that starts every message.
+  const auto unnamed = [&name](const std::string& message) {
+    return message.substr(std::min(message.size(), name.size() + 2));
+  };
   constexpr int kRetries = 4;
   // A retry says so in the progress line, which would otherwise just start over.
   const auto retry_progress = [&progress](double at) -> Progress {
@@ -592,6 +598,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       valid = mesh_at_size(input, on_input, curves, options, size, name, attempt > 0 ? retry_progress(size) : progress);
       valid_seconds = seconds_since(started);
       tried_seconds += valid_seconds;
+      valid_size = sizes.size();
+      sizes.push_back({size, valid->optimisation.min_scaled_jacobian_after, valid_seconds, ""});
       const Accuracy a = accuracy(*valid);
       const bool volume_off = a.volume > kAccuracyLimit.volume, distance_off = a.distance > kAccuracyLimit.distance;
       if (!volume_off && !distance_off) break;
@@ -608,15 +616,16 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       next = size * std::clamp(next / size, 0.3, 0.7);
       last_volume = {size, a.volume};
       last_distance = {size, a.distance};
+      sizes.back().outcome = unnamed(reason);
     } catch (const MeshingFailure& e) {
       tried_seconds += seconds_since(started);
       if (!valid && attempt == kRetries)
         throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
                                          first, size));
       reason = e.what();
+      sizes.push_back({size, std::numeric_limits<double>::quiet_NaN(), seconds_since(started), unnamed(reason)});
     }
-    // The reason without the file name that starts every message.
-    if (first_reason.empty()) first_reason = reason.substr(std::min(reason.size(), name.size() + 2));
+    if (first_reason.empty()) first_reason = unnamed(reason);
     size = next;
   }
   if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
@@ -655,12 +664,15 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       trial.max_hexes = replacement_hex_cap(options, finer ? *finer : kept ? *kept : *valid);
       finer.reset();
       double stages = 0;
+      std::string failure;
       try {
         MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
         stages = seconds_since(started);
         finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
-      } catch (const MeshingFailure&) {  // no valid mesh at that size
-      } catch (const InputError&) {     // more hexes than that bound
+      } catch (const MeshingFailure& e) {  // no valid mesh at that size
+        failure = unnamed(e.what());
+      } catch (const InputError& e) {  // more hexes than that bound
+        failure = unnamed(e.what());
       }
       const double step = seconds_since(started);
       spent += step;
@@ -668,10 +680,18 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       const MeshResult& to_beat = kept ? *kept : *valid;
       const bool keep = finer && worth_keeping(*finer, to_beat.optimisation.min_scaled_jacobian_after,
                                                no_less_accurate_than(to_beat));
+      sizes.push_back({smaller, finer ? finer->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
+                       step, failure});
+      if (finer && !keep)
+        sizes.back().outcome =
+            finer->optimisation.min_scaled_jacobian_after - to_beat.optimisation.min_scaled_jacobian_after < kRemedyGain
+                ? fmt::format("its minimum is not {} above {:.3f}", kRemedyGain, to_beat.optimisation.min_scaled_jacobian_after)
+                : "less accurate than the coarser mesh";
       if (keep) {
         kept = std::move(finer);
         finer.reset();
         kept_step = step, kept_stages = stages;
+        valid_size = sizes.size() - 1;
       }
       const MeshResult* latest = keep ? &*kept : finer ? &*finer : nullptr;
       // The second step starts from a mesh as small as the first did (kFinerHexes).
@@ -699,6 +719,10 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
     }
   }
   if (tried_seconds > valid_seconds) valid->seconds.push_back({"retries", tried_seconds - valid_seconds});
+  if (sizes.size() > 1) {
+    sizes[valid_size].kept = true;
+    valid->size_trials = std::move(sizes);
+  }
   if (valid->size != first)
     valid->warnings.insert(valid->warnings.begin(),
                            fmt::format("{}: meshed at size {:.4g}: the default size {:.4g} was too coarse ({})", name,

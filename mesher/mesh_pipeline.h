@@ -71,6 +71,15 @@ struct MeshResult {
     bool kept = false;
   };
   std::vector<RemedyTrial> remedy_trials;  ///< in the order tried; empty when none was
+  /// A size tried without --size (see mesh_surface): the size, its mesh's minimum scaled Jacobian
+  /// (NaN: no valid mesh), its seconds (a finer-size step's with its remedies), why it was given
+  /// up or is off (empty if neither), and whether its mesh is the one kept.
+  struct SizeTrial {
+    double size = 0, min_scaled_jacobian = 0, seconds = 0;
+    std::string outcome;
+    bool kept = false;
+  };
+  std::vector<SizeTrial> size_trials;  ///< in the order tried; empty when only one size was
   std::size_t surface_triangles = 0, surface_features = 0;
   std::size_t close_curve_edges = 0;    ///< front::PreparedSurface::close_curve_edges
   std::size_t sliver_triangles = 0;     ///< front::PreparedSurface::sliver_triangles

@@ -659,8 +659,27 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   EXPECT_NE(r.err.find("too coarse"), std::string::npos) << r.err;
   // The default size is given up on its front, before any hex is made.
   EXPECT_NE(r.err.find("before any hex"), std::string::npos) << r.err;
-  // The report's stage seconds are the kept size's; the sizes given up are "retries".
+  // The report's stage seconds are the kept size's; the sizes given up are "retries", and each
+  // size tried is in "size_trials": the default first, refused there, and one kept, the size used.
   EXPECT_GT(j["seconds"].value("retries", 0.0), 0.0) << j["seconds"];
+  const nlohmann::json& sizes = j["size_trials"];
+  ASSERT_GE(sizes.size(), 2u) << sizes;
+  EXPECT_NEAR(sizes[0]["size"].get<double>(), default_size, 1e-12);
+  EXPECT_TRUE(sizes[0]["min_scaled_jacobian"].is_null());
+  EXPECT_NE(sizes[0]["outcome"].get<std::string>().find("before any hex"), std::string::npos) << sizes[0];
+  int kept = 0;
+  double given_up = 0;
+  for (const nlohmann::json& trial : sizes) {
+    if (!trial["kept"].get<bool>()) {
+      given_up += trial["seconds"].get<double>();
+      continue;
+    }
+    ++kept;
+    EXPECT_EQ(trial["size"].get<double>(), size);
+    EXPECT_NEAR(trial["min_scaled_jacobian"].get<double>(), j["min_scaled_jacobian"].get<double>(), 1e-12);
+  }
+  EXPECT_EQ(kept, 1) << sizes;
+  EXPECT_LE(given_up, j["seconds"]["retries"].get<double>() + 1e-6) << sizes;
   double stages = 0;
   for (const auto& [stage, seconds] : j["seconds"].items())
     if (stage != "total") stages += seconds.get<double>();

@@ -85,6 +85,17 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
                         {"kept", t.kept}});
     j["remedy_trials"] = trials;
   }
+  if (!r.size_trials.empty()) {
+    nlohmann::json trials = nlohmann::json::array();
+    for (const auto& t : r.size_trials)
+      trials.push_back({{"size", t.size},
+                        {"min_scaled_jacobian", std::isnan(t.min_scaled_jacobian) ? nlohmann::json(nullptr)
+                                                                                   : nlohmann::json(t.min_scaled_jacobian)},
+                        {"seconds", t.seconds},
+                        {"outcome", t.outcome},
+                        {"kept", t.kept}});
+    j["size_trials"] = trials;
+  }
   j["regions"] = {{"layers", layer_hexes}, {"core", r.core.hexes}};
   j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches},
                {"peeled_tetrahedra", r.core.peeled}, {"steiner_points", r.core.steiner_points},
