@@ -618,12 +618,13 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       last_distance = {size, a.distance};
       sizes.back().outcome = unnamed(reason);
     } catch (const MeshingFailure& e) {
-      tried_seconds += seconds_since(started);
+      const double seconds = seconds_since(started);
+      tried_seconds += seconds;
       if (!valid && attempt == kRetries)
         throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
                                          first, size));
       reason = e.what();
-      sizes.push_back({size, std::numeric_limits<double>::quiet_NaN(), seconds_since(started), unnamed(reason)});
+      sizes.push_back({size, std::numeric_limits<double>::quiet_NaN(), seconds, unnamed(reason)});
     }
     if (first_reason.empty()) first_reason = unnamed(reason);
     size = next;
