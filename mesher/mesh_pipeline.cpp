@@ -61,6 +61,11 @@ void refuse_over_hex_limit(const SurfaceMesh& input, const MeshOptions& options,
                                  name, size, estimate, options.max_hexes));
 }
 
+// A message without the file name `name` that starts every message.
+std::string unnamed(const std::string& message, const std::string& name) {
+  return message.substr(std::min(message.size(), name.size() + 2));
+}
+
 // Wall-clock seconds from `start` to now.
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -426,9 +431,15 @@ Accuracy no_less_accurate_than(const MeshResult& m) {
   const Accuracy a = accuracy(m);
   return {std::max(a.volume, kAccuracyLimit.volume), std::max(a.distance, kAccuracyLimit.distance)};
 }
-// Whether `candidate` replaces a mesh whose minimum is `so_far`: kRemedyGain higher, within `bound`.
-bool worth_keeping(const MeshResult& candidate, double so_far, const Accuracy& bound) {
-  return candidate.optimisation.min_scaled_jacobian_after - so_far >= kRemedyGain && within(accuracy(candidate), bound);
+// Why `candidate` does not replace a mesh whose minimum is `so_far` (it must be kRemedyGain higher
+// and within `bound`), or empty where it does.
+std::string why_not_kept(const MeshResult& candidate, double so_far, const Accuracy& bound) {
+  if (candidate.optimisation.min_scaled_jacobian_after - so_far < kRemedyGain)
+    return fmt::format("its minimum is not {} above {:.3f}", kRemedyGain, so_far);
+  if (const Accuracy a = accuracy(candidate); !within(a, bound))
+    return fmt::format("it is less accurate: volume {:.2g}% off, boundary {:.2g}% of the diagonal off", 100 * a.volume,
+                       100 * a.distance);
+  return {};
 }
 // --max-hexes for a mesh made to replace `m`: at most kRemedyHexes times its hexes.
 std::size_t replacement_hex_cap(const MeshOptions& options, const MeshResult& m) {
@@ -474,12 +485,13 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
   std::optional<MeshResult> best;
   MeshOptions best_options = options;  // what made `best` (or `first`)
   std::string warning;
-  std::vector<MeshResult::RemedyTrial> trials;
+  std::vector<MeshResult::Trial> trials;
   std::size_t best_trial = 0;
   const auto try_remedy = [&](MeshOptions trial, const std::string& label, const std::string& why) {
     trial.max_hexes = replacement_hex_cap(options, first);
     const auto trial_started = std::chrono::steady_clock::now();
     std::optional<MeshResult> second;
+    std::string failure;
     try {
       second = mesh_at_size(input, on_input, curves, trial, first.size, name,
                             progress ? Progress([&](const std::string& stage, double f) {
@@ -487,14 +499,17 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
                             })
                                      : Progress(),
                             bound);
-    } catch (const MeshingFailure&) {  // no valid mesh this way (or too far off)
-    } catch (const InputError&) {     // too many hexes this way
+    } catch (const MeshingFailure& e) {  // no valid mesh this way (or too far off)
+      failure = unnamed(e.what(), name);
+    } catch (const InputError& e) {  // too many hexes this way
+      failure = unnamed(e.what(), name);
     }
-    trials.push_back({label,
-                      second ? second->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
-                      seconds_since(trial_started)});
     const double best_min = (best ? *best : first).optimisation.min_scaled_jacobian_after;
-    if (!second || !worth_keeping(*second, best_min, bound)) return;
+    trials.push_back({label, first.size,
+                      second ? second->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
+                      seconds_since(trial_started), second ? why_not_kept(*second, best_min, bound) : failure});
+    if (!second || !trials.back().outcome.empty()) return;
+    if (best) trials[best_trial].outcome = "a later remedy's minimum is 0.05 above it";
     best_trial = trials.size() - 1;
     best = std::move(second);
     best_options = trial;
@@ -575,12 +590,8 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
   // Seconds of every size tried and of the one `valid` is from: the others go into the report as
   // "retries" (the stages' seconds are those of the size kept).
   double tried_seconds = 0, valid_seconds = 0;
-  std::vector<MeshResult::SizeTrial> sizes;  // each size tried, for the report
-  std::size_t valid_size = 0;                // the one `valid` is from
-  // A message without the file name that starts every message.
-  const auto unnamed = [&name](const std::string& message) {
-    return message.substr(std::min(message.size(), name.size() + 2));
-  };
+  std::vector<MeshResult::Trial> sizes;  // each size tried, for the report
+  std::size_t valid_size = 0;            // the one `valid` is from
   constexpr int kRetries = 4;
   // A retry says so in the progress line, which would otherwise just start over.
   const auto retry_progress = [&progress](double at) -> Progress {
@@ -599,7 +610,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       valid_seconds = seconds_since(started);
       tried_seconds += valid_seconds;
       valid_size = sizes.size();
-      sizes.push_back({size, valid->optimisation.min_scaled_jacobian_after, valid_seconds, ""});
+      sizes.push_back({"", size, valid->optimisation.min_scaled_jacobian_after, valid_seconds, ""});
       const Accuracy a = accuracy(*valid);
       const bool volume_off = a.volume > kAccuracyLimit.volume, distance_off = a.distance > kAccuracyLimit.distance;
       if (!volume_off && !distance_off) break;
@@ -616,7 +627,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       next = size * std::clamp(next / size, 0.3, 0.7);
       last_volume = {size, a.volume};
       last_distance = {size, a.distance};
-      sizes.back().outcome = unnamed(reason);
+      sizes.back().outcome = unnamed(reason, name);
     } catch (const MeshingFailure& e) {
       const double seconds = seconds_since(started);
       tried_seconds += seconds;
@@ -624,9 +635,9 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
         throw MeshingFailure(fmt::format("{} (also tried without --size: sizes {:.4g} down to {:.4g})", e.what(),
                                          first, size));
       reason = e.what();
-      sizes.push_back({size, std::numeric_limits<double>::quiet_NaN(), seconds, unnamed(reason)});
+      sizes.push_back({"", size, std::numeric_limits<double>::quiet_NaN(), seconds, unnamed(reason, name)});
     }
-    if (first_reason.empty()) first_reason = unnamed(reason);
+    if (first_reason.empty()) first_reason = unnamed(reason, name);
     size = next;
   }
   if (!valid) throw MeshingFailure(fmt::format("{}: {} (no smaller size fits in --max-hexes)", name, first_reason));
@@ -671,27 +682,27 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
         stages = seconds_since(started);
         finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
       } catch (const MeshingFailure& e) {  // no valid mesh at that size
-        failure = unnamed(e.what());
+        failure = unnamed(e.what(), name);
       } catch (const InputError& e) {  // more hexes than that bound
-        failure = unnamed(e.what());
+        failure = unnamed(e.what(), name);
       }
       const double step = seconds_since(started);
       spent += step;
       // Against the coarser mesh, or the finer one kept at the step before.
       const MeshResult& to_beat = kept ? *kept : *valid;
-      const bool keep = finer && worth_keeping(*finer, to_beat.optimisation.min_scaled_jacobian_after,
-                                               no_less_accurate_than(to_beat));
-      sizes.push_back({smaller, finer ? finer->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
-                       step, failure});
-      if (finer && !keep)
-        sizes.back().outcome =
-            finer->optimisation.min_scaled_jacobian_after - to_beat.optimisation.min_scaled_jacobian_after < kRemedyGain
-                ? fmt::format("its minimum is not {} above {:.3f}", kRemedyGain, to_beat.optimisation.min_scaled_jacobian_after)
-                : "less accurate than the coarser mesh";
+      sizes.push_back({"", smaller,
+                       finer ? finer->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
+                       step,
+                       finer ? why_not_kept(*finer, to_beat.optimisation.min_scaled_jacobian_after,
+                                            no_less_accurate_than(to_beat))
+                             : failure});
+      const bool keep = finer && sizes.back().outcome.empty();
       if (keep) {
         kept = std::move(finer);
         finer.reset();
         kept_step = step, kept_stages = stages;
+        std::string& replaced = sizes[valid_size].outcome;
+        replaced += (replaced.empty() ? "" : "; ") + fmt::format("the mesh at {:.4g} was kept", smaller);
         valid_size = sizes.size() - 1;
       }
       const MeshResult* latest = keep ? &*kept : finer ? &*finer : nullptr;

@@ -62,24 +62,19 @@ struct MeshResult {
   /// with fewer layers than the front reached, the first entry the full count; empty when none
   /// was tried (see mesh_surface)
   std::vector<std::pair<std::size_t, double>> layer_trials;
-  /// A remedy tried on a poor first mesh (see mesh_surface): what it changed, its mesh's minimum
-  /// scaled Jacobian (NaN: no valid mesh that way, or one over the hex cap), its seconds, and
-  /// whether its mesh is the one kept.
-  struct RemedyTrial {
+  /// A mesh made again another way (see mesh_surface): with a remedy (`remedy`, what it changed,
+  /// at the size kept) or at another size without --size (`remedy` empty). Its size, its mesh's
+  /// minimum scaled Jacobian (NaN: no valid mesh that way, or one over the hex cap), its seconds
+  /// (a finer size's with its remedies), why it was not kept or what is off in the one kept
+  /// (empty if neither), and whether its mesh is the one kept.
+  struct Trial {
     std::string remedy;
-    double min_scaled_jacobian = 0, seconds = 0;
-    bool kept = false;
-  };
-  std::vector<RemedyTrial> remedy_trials;  ///< in the order tried; empty when none was
-  /// A size tried without --size (see mesh_surface): the size, its mesh's minimum scaled Jacobian
-  /// (NaN: no valid mesh), its seconds (a finer-size step's with its remedies), why it was given
-  /// up or is off (empty if neither), and whether its mesh is the one kept.
-  struct SizeTrial {
     double size = 0, min_scaled_jacobian = 0, seconds = 0;
     std::string outcome;
     bool kept = false;
   };
-  std::vector<SizeTrial> size_trials;  ///< in the order tried; empty when only one size was
+  std::vector<Trial> remedy_trials;  ///< in the order tried; empty when none was
+  std::vector<Trial> size_trials;    ///< in the order tried; empty when only one size was
   std::size_t surface_triangles = 0, surface_features = 0;
   std::size_t close_curve_edges = 0;    ///< front::PreparedSurface::close_curve_edges
   std::size_t sliver_triangles = 0;     ///< front::PreparedSurface::sliver_triangles

@@ -185,6 +185,9 @@ nlohmann::json expect_remedy_kept(const std::string& input, const std::string& a
   int kept = 0;
   for (const nlohmann::json& trial : j.value("remedy_trials", nlohmann::json::array())) {
     EXPECT_GT(trial["seconds"].get<double>(), 0);
+    EXPECT_NEAR(trial["size"].get<double>(), j["size"].get<double>(), 1e-12);
+    // Each one not kept says why; the one kept, nothing.
+    EXPECT_EQ(trial["outcome"].get<std::string>().empty(), trial["kept"].get<bool>()) << trial;
     if (!trial["kept"].get<bool>()) continue;
     ++kept;
     EXPECT_NEAR(trial["min_scaled_jacobian"].get<double>(), j["min_scaled_jacobian"].get<double>(), 1e-12);
@@ -672,6 +675,7 @@ TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   for (const nlohmann::json& trial : sizes) {
     if (!trial["kept"].get<bool>()) {
       given_up += trial["seconds"].get<double>();
+      EXPECT_FALSE(trial["outcome"].get<std::string>().empty()) << trial;  // why it was given up
       continue;
     }
     ++kept;

@@ -75,19 +75,23 @@ nlohmann::json report_json(const std::string& input, const std::string& output,
     for (const auto& [layers, min_sj] : r.layer_trials) trials.push_back({{"layers", layers}, {"min_scaled_jacobian", min_sj}});
     j["front"]["layer_trials"] = trials;
   }
-  // The remedies and sizes tried, each a JSON object: its own keys, then its mesh's minimum (null
-  // where it made none), seconds and whether it was kept.
-  const auto trial = [](nlohmann::json own, double min_sj, double seconds, bool kept) {
-    own["min_scaled_jacobian"] = std::isnan(min_sj) ? nlohmann::json(nullptr) : nlohmann::json(min_sj);
-    own["seconds"] = seconds;
-    own["kept"] = kept;
-    return own;
+  // The remedies and sizes tried (null for a minimum where it made no mesh).
+  const auto trials = [](const std::vector<mesher::MeshResult::Trial>& tried) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& t : tried) {
+      nlohmann::json one{{"size", t.size},
+                         {"min_scaled_jacobian", std::isnan(t.min_scaled_jacobian) ? nlohmann::json(nullptr)
+                                                                                    : nlohmann::json(t.min_scaled_jacobian)},
+                         {"seconds", t.seconds},
+                         {"outcome", t.outcome},
+                         {"kept", t.kept}};
+      if (!t.remedy.empty()) one["remedy"] = t.remedy;
+      list.push_back(one);
+    }
+    return list;
   };
-  for (const auto& t : r.remedy_trials)
-    j["remedy_trials"].push_back(trial({{"remedy", t.remedy}}, t.min_scaled_jacobian, t.seconds, t.kept));
-  for (const auto& t : r.size_trials)
-    j["size_trials"].push_back(
-        trial({{"size", t.size}, {"outcome", t.outcome}}, t.min_scaled_jacobian, t.seconds, t.kept));
+  if (!r.remedy_trials.empty()) j["remedy_trials"] = trials(r.remedy_trials);
+  if (!r.size_trials.empty()) j["size_trials"] = trials(r.size_trials);
   j["regions"] = {{"layers", layer_hexes}, {"core", r.core.hexes}};
   j["core"] = {{"tetrahedra", r.core.tetrahedra}, {"tetgen_switches", r.core.switches},
                {"peeled_tetrahedra", r.core.peeled}, {"steiner_points", r.core.steiner_points},
