@@ -505,11 +505,12 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
       failure = unnamed(e.what(), name);
     }
     const double best_min = (best ? *best : first).optimisation.min_scaled_jacobian_after;
+    const std::string why_not = second ? why_not_kept(*second, best_min, bound) : failure;
     trials.push_back({label, first.size,
                       second ? second->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
-                      seconds_since(trial_started), second ? why_not_kept(*second, best_min, bound) : failure});
-    if (!second || !trials.back().outcome.empty()) return;
-    if (best) trials[best_trial].outcome = "a later remedy's minimum is 0.05 above it";
+                      seconds_since(trial_started), why_not});
+    if (!second || !why_not.empty()) return;
+    if (best) trials[best_trial].outcome = fmt::format("a later remedy's minimum is {} above it", kRemedyGain);
     best_trial = trials.size() - 1;
     best = std::move(second);
     best_options = trial;
@@ -690,13 +691,13 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       spent += step;
       // Against the coarser mesh, or the finer one kept at the step before.
       const MeshResult& to_beat = kept ? *kept : *valid;
+      const std::string why_not =
+          finer ? why_not_kept(*finer, to_beat.optimisation.min_scaled_jacobian_after, no_less_accurate_than(to_beat))
+                : failure;
+      const bool keep = finer && why_not.empty();
       sizes.push_back({"", smaller,
                        finer ? finer->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
-                       step,
-                       finer ? why_not_kept(*finer, to_beat.optimisation.min_scaled_jacobian_after,
-                                            no_less_accurate_than(to_beat))
-                             : failure});
-      const bool keep = finer && sizes.back().outcome.empty();
+                       step, why_not});
       if (keep) {
         kept = std::move(finer);
         finer.reset();
