@@ -808,7 +808,7 @@ TEST(MeshCommand, TheCeilingCountsOnlyTheFeatureCurvesTheMeshFollows) {
 
 TEST(MeshCommand, APyramidsNarrowTipCapsItsMeshAtWhatThreeEdgesInItsConeSpan) {
   // A triangular pyramid 12 high, its side edges at atan(1/3) = 18.4° from its axis (a pencil's
-  // point), at h 2: its tip's faces meet at 26.6°, which sin 26.6° = 0.447 would allow, but every
+  // point), at h 2: its tip's faces meet at 31.8°, which sin 31.8° = 0.527 would allow, but every
   // hex corner at the tip has its edges in the tip's cone, and three unit vectors there span at
   // most what its edges do: (3√3 / 2) sin² 18.4° cos 18.4° = 0.246. The split hex at the tip has
   // the tip's three edges as its own, so the mesh reaches that, and no more.
@@ -825,6 +825,8 @@ TEST(MeshCommand, APyramidsNarrowTipCapsItsMeshAtWhatThreeEdgesInItsConeSpan) {
   EXPECT_NEAR(tip["scaled_jacobian_ceiling"].get<double>(), cone, 1e-12);
   EXPECT_NEAR(j["surface"]["scaled_jacobian_ceiling"].get<double>(), cone, 1e-12);
   EXPECT_NEAR(tip["at"][2].get<double>(), 12, 1e-12);
+  // cos 31.8° = cos² 18.4° + sin² 18.4° cos 120° = 0.85: the angle alone would allow more.
+  EXPECT_NEAR(j["surface"]["sharpest_feature_corner"]["degrees"].get<double>(), std::acos(0.85) * 180 / M_PI, 1e-9);
   EXPECT_NE(j["warnings"].dump().find("(0, 0, 12) fit in a narrow cone"), std::string::npos) << j["warnings"].dump();
   const Independent ind = check_file(out);
   expect_valid(ind);
