@@ -28,7 +28,7 @@ struct ConeCeiling {
 /// planes; then the solid near v is that cone) — found by block ascent (each uᵢ in turn the
 /// cone's unit vector furthest along the cross product of the other two) from the best triple
 /// of v's edges. 1 where v is not convex. A cone's point is the case the angles miss: a pencil's
-/// tip of three 26.7° faces allows 0.230, not sin 26.7° = 0.449.
+/// point of three faces of 26.7°, 32.1° and 35.0° allows 0.231, not sin 26.7° = 0.449.
 double corner_cone_ceiling(const SurfaceMesh& triangles, SurfaceMesh::VertexHandle v);
 
 /// The sharpest convex feature edge and feature corner of a closed, outward-oriented triangle
