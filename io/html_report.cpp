@@ -49,7 +49,8 @@ std::string histogram_svg(const Histogram& h, const std::string& caption) {
 
 void write_html_report(const std::string& path, const std::string& title, const HexMesh& mesh,
                        const QualitySummary& q, const HexQualityArrays& arrays, std::size_t worst,
-                       const std::vector<std::pair<std::string, double>>& seconds) {
+                       const std::vector<std::pair<std::string, double>>& seconds,
+                       const std::vector<std::string>& warnings, const std::vector<HtmlTable>& tables) {
   std::string h = "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>" + escape(title) +
                   "</title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
                   "td,th{border:1px solid #bbb;padding:2px 8px;text-align:right}</style></head><body>\n";
@@ -64,7 +65,13 @@ void write_html_report(const std::string& path, const std::string& title, const 
   row("mean scaled Jacobian", fmt::format("{:.4f}", q.mean_scaled_jacobian));
   row("mean / max corner condition (3 = perfect)", fmt::format("{:.4f} / {:.4g}", q.mean_corner_condition, q.max_corner_condition));
   row("volume", fmt::format("{:.6g}", q.volume));
-  h += "</table>\n<h2>Histograms</h2>\n";
+  h += "</table>\n";
+  if (!warnings.empty()) {
+    h += "<h2>Warnings</h2>\n<ul>\n";
+    for (const std::string& w : warnings) h += "<li>" + escape(w) + "</li>\n";
+    h += "</ul>\n";
+  }
+  h += "<h2>Histograms</h2>\n";
   h += histogram_svg(q.scaled_jacobian_histogram, "per-hex scaled Jacobian (min over its corners; 1 = ideal)");
   h += histogram_svg(q.corner_condition_histogram, "corner condition number κ (3 = perfect corner)");
 
@@ -85,6 +92,17 @@ void write_html_report(const std::string& path, const std::string& title, const 
   if (!seconds.empty()) {
     h += "<h2>Seconds per stage</h2>\n<table>\n";
     for (const auto& [stage, s] : seconds) row(escape(stage), fmt::format("{:.3f}", s));
+    h += "</table>\n";
+  }
+  for (const HtmlTable& t : tables) {
+    h += "<h2>" + escape(t.heading) + "</h2>\n<table><tr>";
+    for (const std::string& c : t.columns) h += "<th>" + escape(c) + "</th>";
+    h += "</tr>\n";
+    for (const auto& cells : t.rows) {
+      h += "<tr>";
+      for (const std::string& c : cells) h += "<td>" + escape(c) + "</td>";
+      h += "</tr>\n";
+    }
     h += "</table>\n";
   }
   h += "</body></html>\n";

@@ -10,11 +10,20 @@
 
 namespace plaster::io {
 
-/// Writes one HTML page: the summary table, SVG histograms of the per-hex scaled Jacobian and of
-/// the corner condition numbers, the `worst` hexes (lowest scaled Jacobian first) with ids,
-/// values and centroids, and optional (stage, seconds) rows. Atomic like every output.
+/// A table for the page: a heading, the column names and the rows' cells (plain text).
+struct HtmlTable {
+  std::string heading;
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// Writes one HTML page: the summary table, the `warnings` (a list, where there are any), SVG
+/// histograms of the per-hex scaled Jacobian and of the corner condition numbers, the `worst`
+/// hexes (lowest scaled Jacobian first) with ids, values and centroids, optional (stage,
+/// seconds) rows, and the `tables`. Atomic like every output.
 void write_html_report(const std::string& path, const std::string& title, const HexMesh& mesh,
                        const QualitySummary& summary, const HexQualityArrays& arrays, std::size_t worst,
-                       const std::vector<std::pair<std::string, double>>& seconds = {});
+                       const std::vector<std::pair<std::string, double>>& seconds = {},
+                       const std::vector<std::string>& warnings = {}, const std::vector<HtmlTable>& tables = {});
 
 }  // namespace plaster::io

@@ -20,6 +20,7 @@
 #include <regex>
 #include <set>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 
@@ -857,6 +858,26 @@ TEST(MeshCommand, ACubePoorAtATinyBossIsMeshedAgainWithItsShortCurvesSmooth) {
   io::write_surface(input, test::cube_with_boss(20, 1, 0.1));
   const nlohmann::json j = expect_remedy_kept(input.string(), "--size 5 -q", "cube_with_boss", "shorter than h", 0.3);
   EXPECT_GT(j.value("/front/layers"_json_pointer, 0), 0);
+}
+
+TEST(MeshCommand, TheHtmlReportShowsTheWarningsAndTheRemediesTried) {
+  // The cube with a tiny boss of the test above, its report as a page: the warning that names
+  // the remedy kept, and the table of the remedies tried, the kept one marked.
+  const fs::path input = test::scratch("cube_with_boss_html.off");
+  io::write_surface(input, test::cube_with_boss(20, 1, 0.1));
+  const fs::path out = test::scratch("cube_with_boss_html.vtu"), page = test::scratch("cube_with_boss.html");
+  const auto r = test::run_command(test::bin("plaster") + " mesh " + input.string() + " -o " + out.string() +
+                                   " --size 5 -q --report " + page.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(page);
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("<h2>Warnings</h2>"), std::string::npos);
+  EXPECT_NE(html.find("shorter than h"), std::string::npos);
+  const std::size_t table = html.find("<h2>Remedies tried</h2>");
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_NE(html.find("<tr><td>short curves smoothed</td><td>5</td>", table), std::string::npos);
+  EXPECT_NE(html.find("<td>yes</td>", table), std::string::npos);
+  EXPECT_EQ(html.find("<h2>Sizes tried</h2>"), std::string::npos);  // --size given: one size
 }
 
 TEST(MeshCommand, AKnifeEdgeWhoseFirstLayerIsPoorIsMeshedWithoutLayers) {

@@ -172,7 +172,25 @@ Action add_mesh_command(CLI::App& app) {
       std::vector<std::pair<std::string, double>> seconds;
       for (const auto& s : r.seconds) seconds.emplace_back(s.stage, s.seconds);
       seconds.emplace_back("total", total);
-      io::write_html_report(o->report, o->input + " → " + o->output, r.mesh, q, arrays, 20, seconds);
+      // The remedies and sizes tried, as the JSON report's remedy_trials and size_trials.
+      std::vector<io::HtmlTable> tables;
+      const auto trials = [&tables](const std::string& heading, const std::vector<mesher::MeshResult::Trial>& tried,
+                                    bool remedies) {
+        if (tried.empty()) return;
+        io::HtmlTable t{heading, {"size", "min scaled Jacobian", "seconds", "kept", "outcome"}, {}};
+        if (remedies) t.columns.insert(t.columns.begin(), "remedy");
+        for (const auto& x : tried) {
+          t.rows.push_back({fmt::format("{:.4g}", x.size),
+                            std::isnan(x.min_scaled_jacobian) ? "no mesh" : fmt::format("{:.4f}", x.min_scaled_jacobian),
+                            fmt::format("{:.2f}", x.seconds), x.kept ? "yes" : "no", x.outcome});
+          if (remedies) t.rows.back().insert(t.rows.back().begin(), x.remedy);
+        }
+        tables.push_back(std::move(t));
+      };
+      trials("Remedies tried", r.remedy_trials, true);
+      trials("Sizes tried", r.size_trials, false);
+      io::write_html_report(o->report, o->input + " → " + o->output, r.mesh, q, arrays, 20, seconds, r.warnings,
+                            tables);
     } else if (!o->report.empty()) {
       const nlohmann::json j = report_json(o->input, o->output, r, q, total);
       io::write_stream_atomically(o->report, [&](std::ostream& out) { out << j.dump(2) << "\n"; });
