@@ -92,9 +92,10 @@ SharpestFeatures sharpest_features(const SurfaceMesh& triangles, const std::vect
       s.edge = {angle, to_vec3(0.5 * (triangles.point(triangles.to_vertex_handle(triangles.halfedge_handle(e, 0))) +
                                      triangles.point(triangles.from_vertex_handle(triangles.halfedge_handle(e, 0)))))};
   }
+  std::vector<Vec3> along;  // the feature edges' directions from the vertex, reused
   for (auto v : triangles.vertices()) {
     SurfaceMesh::HalfedgeHandle start;
-    std::vector<Vec3> along;  // the feature edges' directions from v
+    along.clear();
     for (auto h : triangles.voh_range(v))
       if (is_feature(h) && !triangles.is_boundary(h)) {
         start = h;

@@ -277,8 +277,7 @@ TEST(QualityCommand, HtmlReportIsSelfContainedAndListsTheWorstHexes) {
   const fs::path html = test::scratch("report.html");
   const auto r = test::run_command(test::bin("plaster") + " quality " + mesh + " --html " + html.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream in(html);
-  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string page = test::file_text(html);
   EXPECT_GT(std::count(page.begin(), page.end(), '\n'), 20);
   for (const char* external : {"src=", "href=", "<link", "@import", "url("})
     EXPECT_EQ(page.find(external), std::string::npos) << external;

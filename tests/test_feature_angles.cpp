@@ -81,8 +81,7 @@ TEST(FeatureAngles, ARegularTetrahedronsCornerAllowsOneOverRootTwo) {
   // Three unit edges at 60° to each other span det = √(1 − 3 cos²60° + 2 cos³60°) = 1/√2, below
   // sin 60° (its faces' corners) and sin 70.5° (its edges): what splitting it into 4 hexes gives
   // (VoidFill.ARegularTetrahedronSplitsIntoHexesOfScaledJacobianOneOverRootTwo).
-  const SurfaceMesh tet = triangle_surface({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}},
-                                           {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}});
+  const SurfaceMesh tet = test::regular_tetrahedron();
   ASSERT_GT(front::enclosed_volume(tet), 0);
   for (auto v : tet.vertices()) EXPECT_NEAR(front::corner_cone_ceiling(tet, v), 1 / std::sqrt(2.0), 1e-12);
   const auto s = sharpest_of(tet);

@@ -20,7 +20,6 @@
 #include <regex>
 #include <set>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <numbers>
 
@@ -869,8 +868,7 @@ TEST(MeshCommand, TheHtmlReportShowsTheWarningsAndTheRemediesTried) {
   const auto r = test::run_command(test::bin("plaster") + " mesh " + input.string() + " -o " + out.string() +
                                    " --size 5 -q --report " + page.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream in(page);
-  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string html = test::file_text(page);
   EXPECT_NE(html.find("<h2>Warnings</h2>"), std::string::npos);
   EXPECT_NE(html.find("shorter than h"), std::string::npos);
   const std::size_t table = html.find("<h2>Remedies tried</h2>");

@@ -10,6 +10,7 @@
 #include "mesher/core/quality.h"
 #include "mesher/mesh_pipeline.h"
 #include "mesher/self_check.h"
+#include "tests/support/cad_exports.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -170,15 +171,10 @@ TEST(VoidFill, ARegularTetrahedronSplitsIntoHexesOfScaledJacobianOneOverRootTwo)
   // scaled Jacobian √(1 − 3 cos² 60° + 2 cos³ 60°) = 1/√2, and κ there √(3 · 4.5) (the Gram
   // matrix of unit edges at 60° has eigenvalues 2, ½, ½). Their mean corner κ, 3.547 (computed
   // with numpy's inverse), is what a core of regular tets would average; TetGen's are less regular.
-  SurfaceMesh tet;
-  std::vector<SurfaceMesh::VertexHandle> v;
-  for (const Vec3& p : {Vec3(1, 1, 1), Vec3(1, -1, -1), Vec3(-1, 1, -1), Vec3(-1, -1, 1)})
-    v.push_back(tet.add_vertex({p.x(), p.y(), p.z()}));
-  for (const auto& [a, b, c] : {std::array{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}}) tet.add_face(v[a], v[b], v[c]);
   front::SurfaceOptions o;
   o.remesh = false;
   HexMesh mesh;
-  const front::Front f = front::make_front(front::prepare_surface(tet, o, "tet"), mesh.points);
+  const front::Front f = front::make_front(front::prepare_surface(test::regular_tetrahedron(), o, "tet"), mesh.points);
   const mesher::VoidFill fill = mesher::fill_void(mesh, f, "tet");
   ASSERT_EQ(fill.tetrahedra, 1u) << fill.switches;
   EXPECT_EQ(fill.steiner_points, 0u);

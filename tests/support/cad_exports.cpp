@@ -127,6 +127,11 @@ SurfaceMesh chamfered_box(double x, double y, double z, double c) {
   return m;
 }
 
+SurfaceMesh regular_tetrahedron() {
+  return triangle_surface({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}},
+                          {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}});
+}
+
 SurfaceMesh turned_inside_out(const SurfaceMesh& surface) {
   SurfaceMesh m;
   for (auto v : surface.vertices()) m.add_vertex(surface.point(v));

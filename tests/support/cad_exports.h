@@ -30,6 +30,10 @@ SurfaceMesh chamfered_box(double x, double y, double z, double c);
 /// centred on its top face: 28 triangles, the top face an annulus of 8 around the boss's foot.
 SurfaceMesh cube_with_boss(double side, double width, double height);
 
+/// A closed, outward-oriented regular tetrahedron of edge 2√2: vertices (1, 1, 1), (1, −1, −1),
+/// (−1, 1, −1), (−1, −1, 1), one triangle per face.
+SurfaceMesh regular_tetrahedron();
+
 /// The same surface with every face reversed (as some exporters write a part).
 SurfaceMesh turned_inside_out(const SurfaceMesh& surface);
 

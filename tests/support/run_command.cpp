@@ -10,14 +10,12 @@
 
 namespace plaster::test {
 
-namespace {
-std::string slurp(const std::filesystem::path& p) {
+std::string file_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
 }
-}  // namespace
 
 CommandResult run_command(const std::string& command) {
   namespace fs = std::filesystem;
@@ -28,8 +26,8 @@ CommandResult run_command(const std::string& command) {
   const int status = std::system((command + " </dev/null >" + out + " 2>" + err).c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = file_text(out);
+  r.err = file_text(err);
   fs::remove(out);
   fs::remove(err);
   return r;

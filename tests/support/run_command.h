@@ -21,6 +21,9 @@ std::string bin(const std::string& name);
 /// when the process exits unless PLASTER_KEEP_TEST_FILES is set).
 std::filesystem::path scratch(const std::string& name);
 
+/// The whole content of the file at `p` (empty if it cannot be read).
+std::string file_text(const std::filesystem::path& p);
+
 /// How often `needle` occurs in `text`.
 std::size_t count_substrings(const std::string& text, const std::string& needle);
 
