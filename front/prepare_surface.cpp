@@ -21,6 +21,7 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
@@ -51,6 +52,24 @@ using CFace = CgalMesh::Face_index;
 // triangle up through the mesh (a third of the cost of a closest point).
 using FaceTree = CGAL::AABB_tree<CGAL::AABB_traits<
     Kernel, CGAL::AABB_face_graph_triangle_primitive<CgalMesh, CGAL::Default, CGAL::Tag_true, CGAL::Tag_true>>>;
+
+// q (a point on triangle t, to rounding) with each coordinate that t's three vertices share set
+// to that value: the exact projection's. A CAD part's faces in coordinate planes then keep their
+// nodes on them. A computed projection leaves them ulps off (±1e-17 on a cube's x = 0 face), a
+// projection of a projection only shrinks that (to 1e-240 on a knife blade's y = 0 face, after
+// the remesher's), and TetGen, exact, filled the dents between such points of one face with
+// flat tetrahedra (that blade failed at h 1.28, the size its thin-wall warning suggested).
+Point on_shared_coordinates(const Kernel::Triangle_3& t, const Point& q) {
+  std::array<double, 3> c{q.x(), q.y(), q.z()};
+  for (int k = 0; k < 3; ++k)
+    if (t[0][k] == t[1][k] && t[1][k] == t[2][k]) c[k] = t[0][k];
+  return {c[0], c[1], c[2]};
+}
+
+Kernel::Triangle_3 face_triangle(const CgalMesh& m, CFace f) {
+  const auto h = m.halfedge(f);
+  return {m.point(m.source(h)), m.point(m.target(h)), m.point(m.target(m.next(h)))};
+}
 
 // OpenMesh → CGAL, vertex i ↔ vertex i; polygons are triangulated.
 CgalMesh to_cgal(const SurfaceMesh& m) {
@@ -665,6 +684,30 @@ Remeshed remesh_to_size(CgalMesh& m, CgalMesh::Property_map<CEdge, bool> feature
   return r;
 }
 
+// The remesher's vertices, which lie on the input to rounding, with on_shared_coordinates of the
+// input's face in a coordinate plane they are within 1e-9 h of (a tree of those faces alone:
+// none on a part without any).
+void put_on_coordinate_planes(CgalMesh& m, const CgalMesh& input, double size) {
+  std::vector<Kernel::Triangle_3> planar;
+  for (CFace f : input.faces()) {
+    const Kernel::Triangle_3 t = face_triangle(input, f);
+    for (int k = 0; k < 3; ++k)
+      if (t[0][k] == t[1][k] && t[1][k] == t[2][k]) {
+        planar.push_back(t);
+        break;
+      }
+  }
+  if (planar.empty()) return;
+  using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<
+      Kernel, CGAL::AABB_triangle_primitive<Kernel, std::vector<Kernel::Triangle_3>::const_iterator>>>;
+  TriangleTree tree(planar.cbegin(), planar.cend());
+  tree.accelerate_distance_queries();
+  for (CVertex v : m.vertices()) {
+    const auto [q, t] = tree.closest_point_and_primitive(m.point(v));
+    if (CGAL::squared_distance(q, m.point(v)) <= 1e-18 * size * size) m.point(v) = on_shared_coordinates(*t, m.point(v));
+  }
+}
+
 // The volume a closed mesh bounds, signed by its orientation: PMP::volume, its tets from a vertex
 // of the mesh instead of the origin. From the origin the terms of a part far from it cancel to
 // noise: a sphere of radius 10 centred at (1e6, 2e6, −3e6) came out 15% too large, and the
@@ -756,6 +799,7 @@ PreparedSurface prepare_surface(const SurfaceMesh& input, const SurfaceOptions& 
       throw SizeTooCoarse(fmt::format("{}: remeshing to size {:.4g} turned the surface inside out (the part is {:.3g} "
                                       "across); use a smaller --size",
                                       name, out.size, bounding_diagonal(input)));
+    put_on_coordinate_planes(m, unremeshed, out.size);
   }
   out.mesh = to_openmesh(m);
   out.feature_edge = edge_flags(m, feature, out.mesh);
@@ -854,8 +898,14 @@ struct SurfaceProjector::Tree {
     tree.accelerate_distance_queries();  // built now, so concurrent queries only read
   }
   Kernel::Triangle_3 triangle(int face) const {
-    const auto h = mesh.halfedge(CFace(static_cast<CgalMesh::size_type>(face)));
-    return {mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h)))};
+    return face_triangle(mesh, CFace(static_cast<CgalMesh::size_type>(face)));
+  }
+  // The tree's closest point and its face (from a hint: a point and the face it lies on, which
+  // the answer is when nothing is closer), with the face's shared coordinates.
+  FaceTree::Point_and_primitive_id closest_point(const Point& query,
+                                                 const FaceTree::Point_and_primitive_id& hint) const {
+    const auto [q, face] = tree.closest_point_and_primitive(query, hint);
+    return {on_shared_coordinates(face_triangle(mesh, face), q), face};
   }
 };
 
@@ -863,7 +913,8 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& triangles) : tree_(std::ma
 SurfaceProjector::~SurfaceProjector() = default;
 
 Vec3 SurfaceProjector::closest_point(const Vec3& p) const {
-  const Point q = tree_->tree.closest_point(Point(p.x(), p.y(), p.z()));
+  const Point query(p.x(), p.y(), p.z());
+  const Point q = tree_->closest_point(query, tree_->tree.best_hint(query)).first;
   return {q.x(), q.y(), q.z()};
 }
 
@@ -875,19 +926,26 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p, SurfaceNeighbourhood& near, 
     const auto project = Kernel().construct_projected_point_3_object();
     Point best = project(tree_->triangle(near.faces[0]), query);
     double best_distance = CGAL::squared_distance(best, query);
+    int best_face = near.faces[0];
     for (int i = 1; i < near.count; ++i) {
       const Point q = project(tree_->triangle(near.faces[i]), query);
-      if (const double d = CGAL::squared_distance(q, query); d < best_distance) best = q, best_distance = d;
+      if (const double d = CGAL::squared_distance(q, query); d < best_distance)
+        best = q, best_distance = d, best_face = near.faces[i];
     }
     if ((p - near.centre).norm() + std::sqrt(best_distance) <= near.radius) {
+      best = on_shared_coordinates(tree_->triangle(best_face), best);
       near.answer = {best.x(), best.y(), best.z()};
+      near.answer_face = best_face;
       return near.answer;
     }
   }
-  const Point q = std::isnan(near.answer.x())
-                      ? tree_->tree.closest_point(query)
-                      : tree_->tree.closest_point(query, Point(near.answer.x(), near.answer.y(), near.answer.z()));
+  const auto hint = near.answer_face < 0
+                        ? tree_->tree.best_hint(query)
+                        : FaceTree::Point_and_primitive_id(Point(near.answer.x(), near.answer.y(), near.answer.z()),
+                                                           CFace(static_cast<CgalMesh::size_type>(near.answer_face)));
+  const auto [q, face] = tree_->closest_point(query, hint);
   near.answer = {q.x(), q.y(), q.z()};
+  near.answer_face = static_cast<int>(face.idx());
   if (near.crowded) return near.answer;
   // Keep the faces meeting the ball's box (a few more than the ball's own: still every face that
   // meets the ball), a quarter as far beyond the answer where too many do, none where still too many.

@@ -106,6 +106,7 @@ double two_sided_distance(const SurfaceMesh& a, const SurfaceMesh& b, double spa
 struct SurfaceNeighbourhood {
   static constexpr int kCapacity = 32;
   Vec3 answer = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  ///< NaN: no query yet
+  int answer_face = -1;  ///< the face `answer` lies on; < 0: no query yet
   Vec3 centre = Vec3::Zero();
   double radius = -1;    ///< of the ball; < 0: no faces kept
   bool crowded = false;  ///< too many faces near: none are kept, the tree answers every query

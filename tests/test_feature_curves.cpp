@@ -5,6 +5,7 @@
 #include "front/prepare_surface.h"
 
 #include "tests/support/cad_exports.h"
+#include "tests/support/coordinate_planes.h"
 
 #include <gtest/gtest.h>
 
@@ -80,6 +81,31 @@ TEST(SurfaceProjector, KeptFacesGiveTheSameClosestPointAsTheTree) {
     answered_by_kept += k > 0 && near.centre == centre;
   }
   EXPECT_GT(answered_by_kept, 300);
+}
+
+TEST(SurfaceProjector, APointProjectedOntoAFaceInACoordinatePlaneHasItsCoordinate) {
+  // A computed projection onto the face y = 7.3 gives 7.3 or the doubles beside it; the face's
+  // own coordinate is the exact projection's, which keeps a part's flat faces flat to the bit.
+  const SurfaceMesh box = test::faceted_box(10, 7.3, 3.1);
+  const front::SurfaceProjector input(box);
+  front::SurfaceNeighbourhood near;
+  std::vector<Vec3> plain, kept;
+  for (int k = 0; k < 600; ++k) {
+    const double t = 0.013 * k;
+    // Walks just outside and inside each of the six faces, small steps (the kept faces answer).
+    const int face = k / 100;
+    const double off = (k % 2 ? 0.05 : -0.05) * (face % 2 ? 1 : -1);
+    Vec3 p(1 + 8 * std::fmod(t, 1.0), 0.7 + 5.9 * std::fmod(1.7 * t, 1.0), 0.3 + 2.5 * std::fmod(2.3 * t, 1.0));
+    const int axis = face / 2;
+    p[axis] = (face % 2 ? Vec3(10, 7.3, 3.1)[axis] : 0.0) + off;
+    plain.push_back(input.closest_point(p));
+    kept.push_back(input.closest_point(p, near, 0.5));
+  }
+  for (const auto& points : {plain, kept}) {
+    const test::OnCoordinatePlanes on = test::on_coordinate_planes(box, points, 1e-9);
+    EXPECT_EQ(on.near, points.size());
+    EXPECT_EQ(on.off, 0u);
+  }
 }
 
 TEST(SurfaceProjector, WhereTooManyFacesAreNearNoneAreKept) {

@@ -4,6 +4,7 @@
 #include "io/surface_io.h"
 #include "mesher/core/surface_mesh.h"
 #include "tests/support/cad_exports.h"
+#include "tests/support/coordinate_planes.h"
 #include "tests/support/run_command.h"
 #include "tests/support/vtk_reference.h"
 
@@ -240,6 +241,14 @@ TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   EXPECT_TRUE(j["check"]["ok"].get<bool>());
   EXPECT_LE(j["check"]["boundary_distance_over_diagonal"].get<double>(), 0.005);
   EXPECT_LE(boundary_distance(ind, input), 0.005 * bounding_diagonal(input));
+  // Boundary nodes on a face in a coordinate plane have its coordinate, to the bit (a solver's
+  // node sets picked by coordinate find them all).
+  std::set<std::array<double, 3>> nodes;
+  for (const auto& quad : ind.boundary)
+    for (const Vec3& p : quad) nodes.insert({p.x(), p.y(), p.z()});
+  std::vector<Vec3> boundary;
+  for (const auto& n : nodes) boundary.emplace_back(n[0], n[1], n[2]);
+  EXPECT_EQ(test::on_coordinate_planes(input, boundary, 1e-9 * bounding_diagonal(input)).off, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, MeshModels,

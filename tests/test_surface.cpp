@@ -5,6 +5,7 @@
 #include "io/surface_io.h"
 #include "mesher/core/error.h"
 #include "tests/support/cad_exports.h"
+#include "tests/support/coordinate_planes.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -545,4 +546,19 @@ TEST(SurfacePreparation, AStepOrABandOfNarrowFacetsIsNotAStripToSmoothOver) {
   EXPECT_EQ(front::prepare_surface(stepped, o, "step").close_curve_edges, 0u);
   o.size = 8;
   EXPECT_EQ(front::prepare_surface(test::faceted_cylinder(3, 30, 8), o, "bar").close_curve_edges, 0u);
+}
+
+TEST(SurfacePreparation, VerticesOnAFaceInACoordinatePlaneHaveItsCoordinate) {
+  // The remesher projects its vertices onto the input again and again: on the flange's faces in
+  // the planes z = const, 237 vertices were left ulps off them (TetGen, exact, then saw those
+  // faces dented; a knife blade's core failed on a flat tetrahedron there).
+  const SurfaceMesh input = io::read_surface(test::source("models/flange.stl"));
+  front::SurfaceOptions o;
+  o.size = 0.75;
+  const front::PreparedSurface s = front::prepare_surface(input, o, "flange");
+  std::vector<Vec3> vertices;
+  for (auto v : s.mesh.vertices()) vertices.push_back(point(s.mesh, v));
+  const test::OnCoordinatePlanes on = test::on_coordinate_planes(input, vertices, 1e-9);
+  EXPECT_GT(on.near, 500u);
+  EXPECT_EQ(on.off, 0u);
 }

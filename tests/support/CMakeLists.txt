@@ -1,6 +1,6 @@
 # Helpers shared by the tests and the benchmarks: random hexes, the VTK oracle, running the CLI.
 add_library(plaster_test_support STATIC
-  random_hex.cpp vtk_reference.cpp run_command.cpp cad_exports.cpp)
+  random_hex.cpp vtk_reference.cpp run_command.cpp cad_exports.cpp coordinate_planes.cpp)
 target_compile_definitions(plaster_test_support PUBLIC
   PLASTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PLASTER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
