@@ -59,10 +59,12 @@ using FaceTree = CGAL::AABB_tree<CGAL::AABB_traits<
 // projection of a projection only shrinks that (to 1e-240 on a knife blade's y = 0 face, after
 // the remesher's), and TetGen, exact, filled the dents between such points of one face with
 // flat tetrahedra (that blade failed at h 1.28, the size its thin-wall warning suggested).
+bool shares_coordinate(const Kernel::Triangle_3& t, int k) { return t[0][k] == t[1][k] && t[1][k] == t[2][k]; }
+
 Point on_shared_coordinates(const Kernel::Triangle_3& t, const Point& q) {
   std::array<double, 3> c{q.x(), q.y(), q.z()};
   for (int k = 0; k < 3; ++k)
-    if (t[0][k] == t[1][k] && t[1][k] == t[2][k]) c[k] = t[0][k];
+    if (shares_coordinate(t, k)) c[k] = t[0][k];
   return {c[0], c[1], c[2]};
 }
 
@@ -691,11 +693,7 @@ void put_on_coordinate_planes(CgalMesh& m, const CgalMesh& input, double size) {
   std::vector<Kernel::Triangle_3> planar;
   for (CFace f : input.faces()) {
     const Kernel::Triangle_3 t = face_triangle(input, f);
-    for (int k = 0; k < 3; ++k)
-      if (t[0][k] == t[1][k] && t[1][k] == t[2][k]) {
-        planar.push_back(t);
-        break;
-      }
+    if (shares_coordinate(t, 0) || shares_coordinate(t, 1) || shares_coordinate(t, 2)) planar.push_back(t);
   }
   if (planar.empty()) return;
   using TriangleTree = CGAL::AABB_tree<CGAL::AABB_traits<

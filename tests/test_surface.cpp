@@ -550,8 +550,8 @@ TEST(SurfacePreparation, AStepOrABandOfNarrowFacetsIsNotAStripToSmoothOver) {
 
 TEST(SurfacePreparation, VerticesOnAFaceInACoordinatePlaneHaveItsCoordinate) {
   // The remesher projects its vertices onto the input again and again: on the flange's faces in
-  // the planes z = const, 237 vertices were left ulps off them (TetGen, exact, then saw those
-  // faces dented; a knife blade's core failed on a flat tetrahedron there).
+  // the planes z = const, 237 of its 708 vertices there were left ulps off them (TetGen, exact,
+  // then saw those faces dented; a knife blade's core failed on a flat tetrahedron there).
   const SurfaceMesh input = io::read_surface(test::source("models/flange.stl"));
   front::SurfaceOptions o;
   o.size = 0.75;
