@@ -922,16 +922,18 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p, SurfaceNeighbourhood& near, 
     // The kept faces' closest point q: every face nearer p than q meets the ball B(p, |p − q|),
     // which lies in the kept ball when |p − centre| + |p − q| <= radius, so it is a kept face.
     const auto project = Kernel().construct_projected_point_3_object();
-    Point best = project(tree_->triangle(near.faces[0]), query);
+    Kernel::Triangle_3 best_triangle = tree_->triangle(near.faces[0]);
+    Point best = project(best_triangle, query);
     double best_distance = CGAL::squared_distance(best, query);
     int best_face = near.faces[0];
     for (int i = 1; i < near.count; ++i) {
-      const Point q = project(tree_->triangle(near.faces[i]), query);
+      const Kernel::Triangle_3 t = tree_->triangle(near.faces[i]);
+      const Point q = project(t, query);
       if (const double d = CGAL::squared_distance(q, query); d < best_distance)
-        best = q, best_distance = d, best_face = near.faces[i];
+        best = q, best_distance = d, best_face = near.faces[i], best_triangle = t;
     }
     if ((p - near.centre).norm() + std::sqrt(best_distance) <= near.radius) {
-      best = on_shared_coordinates(tree_->triangle(best_face), best);
+      best = on_shared_coordinates(best_triangle, best);
       near.answer = {best.x(), best.y(), best.z()};
       near.answer_face = best_face;
       return near.answer;

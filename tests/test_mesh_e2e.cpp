@@ -125,6 +125,16 @@ double boundary_distance(const Independent& ind, const SurfaceMesh& input) {
   return distance;
 }
 
+// The re-read mesh's boundary nodes, each once (by its coordinates).
+std::vector<Vec3> boundary_nodes(const Independent& ind) {
+  std::set<std::array<double, 3>> nodes;
+  for (const auto& quad : ind.boundary)
+    for (const Vec3& p : quad) nodes.insert({p.x(), p.y(), p.z()});
+  std::vector<Vec3> out;
+  for (const auto& n : nodes) out.emplace_back(n[0], n[1], n[2]);
+  return out;
+}
+
 double bounding_diagonal(const SurfaceMesh& s) {
   Vec3 lo = Vec3::Constant(1e300), hi = -lo;
   for (auto v : s.vertices()) {
@@ -243,12 +253,7 @@ TEST_P(MeshModels, WritesAValidConformingAllHexMesh) {
   EXPECT_LE(boundary_distance(ind, input), 0.005 * bounding_diagonal(input));
   // Boundary nodes on a face in a coordinate plane have its coordinate, to the bit (a solver's
   // node sets picked by coordinate find them all).
-  std::set<std::array<double, 3>> nodes;
-  for (const auto& quad : ind.boundary)
-    for (const Vec3& p : quad) nodes.insert({p.x(), p.y(), p.z()});
-  std::vector<Vec3> boundary;
-  for (const auto& n : nodes) boundary.emplace_back(n[0], n[1], n[2]);
-  EXPECT_EQ(test::on_coordinate_planes(input, boundary, 1e-9 * bounding_diagonal(input)).off, 0u);
+  EXPECT_EQ(test::on_coordinate_planes(input, boundary_nodes(ind), 1e-9 * bounding_diagonal(input)).off, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, MeshModels,
@@ -618,12 +623,8 @@ TEST(MeshCommand, BoundaryNodesOnSharpEdgesStayOnThem) {
       edges.push_back({Vec3(a[0], a[1], a[2]), Vec3(b[0], b[1], b[2])});
     }
   ASSERT_GT(edges.size(), 20u);
-  std::set<std::array<double, 3>> nodes;
-  for (const auto& quad : check_file(out).boundary)
-    for (const Vec3& p : quad) nodes.insert({p.x(), p.y(), p.z()});
   std::size_t near_edges = 0;
-  for (const auto& n : nodes) {
-    const Vec3 p(n[0], n[1], n[2]);
+  for (const Vec3& p : boundary_nodes(check_file(out))) {
     double d = std::numeric_limits<double>::infinity();
     for (const auto& [a, b] : edges) {
       const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
