@@ -517,6 +517,11 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
     warning = why;
   };
   for (const Remedy& remedy : remedies) {
+    // A remedy whose mesh reaches issue 6's goal ends them: the next would have to be kRemedyGain
+    // higher still, and in three runs of the unseen parts none was (0.307 → none valid, 0.341 →
+    // 0.348, 0.346 → 0.351), while on OpenCASCADE's `Top` at 1.2× its default size the slivers
+    // refined after short curves smoothed (0.344, 23 s) took 230 s to make 0.136.
+    if (best && best->optimisation.min_scaled_jacobian_after >= kGoalMinimum) break;
     if (!remedy.applies) continue;
     MeshOptions trial = options;
     trial.surface = remedy.surface;

@@ -869,6 +869,24 @@ TEST(MeshCommand, ACubePoorAtATinyBossIsMeshedAgainWithItsShortCurvesSmooth) {
   EXPECT_GT(j.value("/front/layers"_json_pointer, 0), 0);
 }
 
+TEST(MeshCommand, ARemedyWhoseMeshReachesTheGoalEndsTheRemedies) {
+  // tests/data/cube_with_boss_0.3.off (a 20 mm cube with a 1 × 1 × 0.3 boss) at h 2: the first
+  // mesh is poor at the boss; with the boss's short curves smoothed it reaches 0.349, and the
+  // next remedy, the surface remeshed finer around its slivers (0.267 when it was tried too), is
+  // not tried. (The smoothed boss leaves the boundary 0.19 off, 0.54% of the diagonal: kept as
+  // no less accurate than the first mesh, the size being given.)
+  const auto [r, out, j] = run_mesh(test::source("tests/data/cube_with_boss_0.3.off"), "--size 2 -q", "cube_with_boss_goal");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Independent ind = check_file(out);
+  expect_valid(ind);
+  ASSERT_TRUE(j.contains("remedy_trials")) << j.dump();
+  const nlohmann::json& trials = j["remedy_trials"];
+  EXPECT_EQ(trials.front()["remedy"], "short curves smoothed");
+  EXPECT_TRUE(trials.back()["kept"].get<bool>()) << trials;  // none after the one that reached 0.3
+  EXPECT_NEAR(trials.back()["min_scaled_jacobian"].get<double>(), ind.min_sj, 1e-9);
+  EXPECT_GE(ind.min_sj, 0.3);
+}
+
 TEST(MeshCommand, TheHtmlReportShowsTheWarningsAndTheRemediesTried) {
   // The cube with a tiny boss of the test above, its report as a page: the warning that names
   // the remedy kept, and the table of the remedies tried, the kept one marked.
