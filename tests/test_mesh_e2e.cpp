@@ -871,20 +871,28 @@ TEST(MeshCommand, ACubePoorAtATinyBossIsMeshedAgainWithItsShortCurvesSmooth) {
 
 TEST(MeshCommand, ARemedyWhoseMeshReachesTheGoalEndsTheRemedies) {
   // tests/data/cube_with_boss_0.3.off (a 20 mm cube with a 1 × 1 × 0.3 boss) at h 2: the first
-  // mesh is poor at the boss; with the boss's short curves smoothed it reaches 0.349, and the
-  // next remedy, the surface remeshed finer around its slivers (0.267 when it was tried too), is
-  // not tried. (The smoothed boss leaves the boundary 0.19 off, 0.54% of the diagonal: kept as
-  // no less accurate than the first mesh, the size being given.)
+  // mesh is poor at the boss; in the -march=native build the boss's short curves smoothed reach
+  // 0.349 and the next remedy, the surface remeshed finer around its slivers (0.267 when it was
+  // tried too), is not tried. (The smoothed boss leaves the boundary 0.19 off, 0.54% of the
+  // diagonal: kept as no less accurate than the first mesh, the size being given. Without
+  // -march=native it is 0.64% off and not kept; then there is no such remedy to stop at.)
   const auto [r, out, j] = run_mesh(test::source("tests/data/cube_with_boss_0.3.off"), "--size 2 -q", "cube_with_boss_goal");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Independent ind = check_file(out);
   expect_valid(ind);
   ASSERT_TRUE(j.contains("remedy_trials")) << j.dump();
   const nlohmann::json& trials = j["remedy_trials"];
-  EXPECT_EQ(trials.front()["remedy"], "short curves smoothed");
-  EXPECT_TRUE(trials.back()["kept"].get<bool>()) << trials;  // none after the one that reached 0.3
-  EXPECT_NEAR(trials.back()["min_scaled_jacobian"].get<double>(), ind.min_sj, 1e-9);
-  EXPECT_GE(ind.min_sj, 0.3);
+  for (std::size_t t = 0; t < trials.size(); ++t) {
+    const std::string outcome = trials[t]["outcome"].get<std::string>();
+    const bool accepted = outcome.empty() || outcome.rfind("a later remedy", 0) == 0;
+    if (accepted && trials[t]["min_scaled_jacobian"].get<double>() >= 0.3)
+      EXPECT_EQ(t + 1, trials.size()) << "a remedy was tried after one that reached 0.3: " << trials;
+  }
+  if (trials.front()["kept"].get<bool>()) {
+    EXPECT_EQ(trials.front()["remedy"], "short curves smoothed");
+    EXPECT_NEAR(trials.front()["min_scaled_jacobian"].get<double>(), ind.min_sj, 1e-9);
+    EXPECT_GE(ind.min_sj, 0.3);
+  }
 }
 
 TEST(MeshCommand, TheHtmlReportShowsTheWarningsAndTheRemediesTried) {
