@@ -66,6 +66,21 @@ std::string unnamed(const std::string& message, const std::string& name) {
   return message.substr(std::min(message.size(), name.size() + 2));
 }
 
+// Runs `make`, which leaves its mesh with the caller, and returns why it made none (the message
+// without the file name): no valid mesh (MeshingFailure) or more hexes than its bound
+// (InputError); empty where it made one. For the trials, which go on past either.
+template <class Make>
+std::string failure_of(const Make& make, const std::string& name) {
+  try {
+    make();
+  } catch (const MeshingFailure& e) {
+    return unnamed(e.what(), name);
+  } catch (const InputError& e) {
+    return unnamed(e.what(), name);
+  }
+  return {};
+}
+
 // Wall-clock seconds from `start` to now.
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -431,6 +446,10 @@ Accuracy no_less_accurate_than(const MeshResult& m) {
   const Accuracy a = accuracy(m);
   return {std::max(a.volume, kAccuracyLimit.volume), std::max(a.distance, kAccuracyLimit.distance)};
 }
+// A trial's minimum scaled Jacobian: NaN where it made no mesh (null in the report).
+double minimum_or_nan(const std::optional<MeshResult>& m) {
+  return m ? m->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN();
+}
 // Why `candidate` does not replace a mesh whose minimum is `so_far` (it must be kRemedyGain higher
 // and within `bound`), or empty where it does.
 std::string why_not_kept(const MeshResult& candidate, double so_far, const Accuracy& bound) {
@@ -491,24 +510,19 @@ MeshResult remedy_poor_minimum(MeshResult first, const SurfaceMesh& input, const
     trial.max_hexes = replacement_hex_cap(options, first);
     const auto trial_started = std::chrono::steady_clock::now();
     std::optional<MeshResult> second;
-    std::string failure;
-    try {
-      second = mesh_at_size(input, on_input, curves, trial, first.size, name,
-                            progress ? Progress([&](const std::string& stage, double f) {
-                              progress(fmt::format("{:<8} ({})", stage, label), f);
-                            })
-                                     : Progress(),
-                            bound);
-    } catch (const MeshingFailure& e) {  // no valid mesh this way (or too far off)
-      failure = unnamed(e.what(), name);
-    } catch (const InputError& e) {  // too many hexes this way
-      failure = unnamed(e.what(), name);
-    }
+    const std::string failure = failure_of(
+        [&] {
+          second = mesh_at_size(input, on_input, curves, trial, first.size, name,
+                                progress ? Progress([&](const std::string& stage, double f) {
+                                  progress(fmt::format("{:<8} ({})", stage, label), f);
+                                })
+                                         : Progress(),
+                                bound);
+        },
+        name);
     const double best_min = (best ? *best : first).optimisation.min_scaled_jacobian_after;
     const std::string why_not = second ? why_not_kept(*second, best_min, bound) : failure;
-    trials.push_back({label, first.size,
-                      second ? second->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
-                      seconds_since(trial_started), why_not});
+    trials.push_back({label, first.size, minimum_or_nan(second), seconds_since(trial_started), why_not});
     if (!second || !why_not.empty()) return;
     if (best) trials[best_trial].outcome = fmt::format("a later remedy's minimum is {} above it", kRemedyGain);
     best_trial = trials.size() - 1;
@@ -682,16 +696,13 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
       trial.max_hexes = replacement_hex_cap(options, finer ? *finer : kept ? *kept : *valid);
       finer.reset();
       double stages = 0;
-      std::string failure;
-      try {
-        MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
-        stages = seconds_since(started);
-        finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
-      } catch (const MeshingFailure& e) {  // no valid mesh at that size
-        failure = unnamed(e.what(), name);
-      } catch (const InputError& e) {  // more hexes than that bound
-        failure = unnamed(e.what(), name);
-      }
+      const std::string failure = failure_of(
+          [&] {
+            MeshResult made = mesh_at_size(input, on_input, curves, trial, smaller, name, retry_progress(smaller));
+            stages = seconds_since(started);
+            finer = remedy_poor_minimum(std::move(made), input, on_input, curves, trial, name, retry_progress(smaller));
+          },
+          name);
       const double step = seconds_since(started);
       spent += step;
       // Against the coarser mesh, or the finer one kept at the step before.
@@ -700,9 +711,7 @@ MeshResult mesh_surface(const SurfaceMesh& input, const MeshOptions& options, co
           finer ? why_not_kept(*finer, to_beat.optimisation.min_scaled_jacobian_after, no_less_accurate_than(to_beat))
                 : failure;
       const bool keep = finer && why_not.empty();
-      sizes.push_back({"", smaller,
-                       finer ? finer->optimisation.min_scaled_jacobian_after : std::numeric_limits<double>::quiet_NaN(),
-                       step, why_not});
+      sizes.push_back({"", smaller, minimum_or_nan(finer), step, why_not});
       if (keep) {
         kept = std::move(finer);
         finer.reset();
