@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Meshes parts nobody tuned plaster for, at their default size: the CAD demos shipped with gmsh
-# (gmsh-doc: every .geo and STEP file, tessellated by gmsh into STL), OpenCASCADE's sample STLs
+# (gmsh-doc: every .geo and STEP file, tessellated by gmsh into STL), gmsh-doc's own STL files (its
+# API demos, tutorial 13's part, the stl_to_cartesian converter's lever), OpenCASCADE's sample STLs
 # and its sample CAD files (BREP, STEP, IGES: chairs, cookers, nuts, screws, a crank arm…,
 # tessellated by gmsh the same way), small machined parts drawn for it in cad_parts/ (brackets,
 # blocks and a disc with holes, chamfers and fillets from 0.3 to 3; a gear blank, a pipe tee, an
@@ -19,7 +20,8 @@ build=${1:-build}
 work=${2:-$(mktemp -d)}
 plaster=$(cd "$build" && pwd)/bin/plaster
 here=$(cd "$(dirname "$0")" && pwd)
-demos=/usr/share/doc/gmsh-doc/doc/gmsh/demos/boolean
+gmsh_doc=/usr/share/doc/gmsh-doc
+demos=$gmsh_doc/doc/gmsh/demos/boolean
 occ=/usr/share/opencascade/data/stl
 occ_cad=/usr/share/opencascade/data
 mkdir -p "$work"
@@ -50,6 +52,9 @@ for f in "$here"/cad_parts/*.geo; do
   for e in $edges; do
     tessellate "$f" -setnumber edge "$e" -o "${name}_$e.stl"
   done
+done
+for f in "$gmsh_doc"/doc/gmsh/demos/*/*.stl.gz "$gmsh_doc"/doc/gmsh/tutorial/*.stl.gz "$gmsh_doc"/converters/*/*.stl.gz; do
+  [ -e "$f" ] && zcat "$f" > "gmsh_$(basename "${f%.gz}")"
 done
 for f in "$occ"/*.stl; do [ -e "$f" ] && cp "$f" "occ_$(basename "$f")"; done
 for f in "$occ_cad"/occ/*.brep "$occ_cad"/step/*.step "$occ_cad"/iges/*.iges; do
