@@ -90,13 +90,18 @@ python3 - "${meshed[@]}" <<'EOF'
 import json, sys
 reports = [json.load(open(f)) for f in sys.argv[1:]]
 def count(test): return sum(1 for r in reports if test(r))
+def above_ceiling(r): return r['min_scaled_jacobian'] > r['surface']['scaled_jacobian_ceiling'] + 1e-9
 allowed = [r for r in reports if r['surface']['scaled_jacobian_ceiling'] >= 0.3]
 print(f"{len(reports)} meshed: min SJ >= 0.3 on {count(lambda r: round(r['min_scaled_jacobian'], 3) >= 0.3)} "
       f"(of the {len(allowed)} whose features allow it; above that ceiling on "
-      f"{count(lambda r: r['min_scaled_jacobian'] > r['surface']['scaled_jacobian_ceiling'] + 1e-9)}), "
+      f"{count(above_ceiling)}), "
       f"mean SJ >= 0.75 on {count(lambda r: r['mean_scaled_jacobian'] >= 0.75)}, "
       f"mean corner kappa <= 3.5 on {count(lambda r: r['mean_corner_condition'] <= 3.5)}, "
       f"boundary <= 0.5% of the diagonal on {count(lambda r: r['check']['boundary_distance_over_diagonal'] <= 0.005)}, "
       f"volume within 1% on {count(lambda r: abs(r['check']['volume_error']) <= 0.01)}; "
       f"{sum(r['seconds']['total'] for r in reports):.0f} s in all")
+# A mesh above its ceiling shows the ceiling is no bound there: name them.
+for f, r in zip(sys.argv[1:], reports):
+  if above_ceiling(r):
+    print(f"above its ceiling: {f[:-len('.json')]} ({r['min_scaled_jacobian']:.3f} > {r['surface']['scaled_jacobian_ceiling']:.3f})")
 EOF
