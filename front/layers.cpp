@@ -309,12 +309,13 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     Front front;
     std::string problem;         ///< why the layer is not acceptable, or empty
     std::size_t collisions = 0;  ///< its hexes overlapping others they share no node with
+    std::optional<Vec3> meets_near;  ///< where it crosses a front or overlaps a hex (the problem's place)
   };
   // The BVH of the layers so far: each candidate is added as a batch (a refused one is the last).
   CollisionTrees trees;
   const auto build_layer = [&](const HexMesh& before, const Front& from, double min_scaled_jacobian,
                                double min_mean_scaled_jacobian) {
-    Candidate c{before, {}, {}, 0};
+    Candidate c{before, {}, {}, 0, {}};
     // The layer on its own (all points, its hexes): its new nodes are in no other hex, so
     // smoothing and judging it need not look at the older layers.
     HexMesh layer{std::move(c.mesh.points), {}};
@@ -368,9 +369,11 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     c.mesh.hexes.insert(c.mesh.hexes.end(), layer.hexes.begin(), layer.hexes.end());
     const SurfaceMesh inner = front_surface(c.front, c.mesh.points), outer = front_surface(from, c.mesh.points);
     const SelfIntersections crossing = c.problem.empty() ? self_intersections(inner) : SelfIntersections{};
-    if (crossing.pairs > 0)
+    if (crossing.pairs > 0) {
       c.problem = fmt::format("the fronts would collide (the new front self-intersects: {} pairs of faces, the "
                               "first near {})", crossing.pairs, point_text(crossing.first_near, 4));
+      c.meets_near = crossing.first_near;
+    }
     else if (c.problem.empty() && surfaces_intersect(inner, outer))
       c.problem = "the new front would cross the previous one";
     // Element level: new hexes overlapping hexes they share no node with (another part of the
@@ -381,6 +384,7 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     if (c.problem.empty() && !overlaps.empty()) {
       const Vec3 at = hex_centre(hex_points(c.mesh, overlaps[0].a));
       c.problem = fmt::format("{} pairs of hexes would overlap (first near {})", overlaps.size(), point_text(at, 4));
+      c.meets_near = at;
     }
     return c;
   };
@@ -394,6 +398,7 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
     if (!next.problem.empty()) {
       reason = next.problem;
       out.collisions = next.collisions;
+      out.fronts_meet_near = next.meets_near;
       break;
     }
     out.hexes_per_layer.push_back(next.mesh.hexes.size() - out.mesh.hexes.size());

@@ -6,6 +6,7 @@
 #include "mesher/core/quality.h"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,9 @@ struct Layers {
   std::vector<char> on_feature;    ///< per surface node: 1 on a sharp feature curve (corner or mid)
   std::string stop_reason;         ///< why no further layer was added
   std::size_t collisions = 0;      ///< overlapping hex pairs (CollisionTrees) in the layer that stopped the front
+  /// Where the layer that stopped the front would have crossed a front or overlapped a hex (the
+  /// place its stop reason names), if that is why it stopped.
+  std::optional<Vec3> fronts_meet_near;
 };
 
 /// The first k layers of `layers` (k ≤ its layer count): the mesh as if the front had stopped

@@ -969,6 +969,25 @@ Vec3 SurfaceProjector::closest_point(const Vec3& p, SurfaceNeighbourhood& near, 
   return near.answer;
 }
 
+double SurfaceProjector::thickness_through(const Vec3& p) const {
+  const Point query(p.x(), p.y(), p.z());
+  const auto [q, face] = tree_->tree.closest_point_and_primitive(query);
+  const Kernel::Triangle_3 t = face_triangle(tree_->mesh, face);
+  const Kernel::Vector_3 normal = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+  if (!(normal.squared_length() > 0) || q == query) return std::numeric_limits<double>::infinity();
+  // Inside a closed surface a ray crosses it an odd number of times (whatever its orientation).
+  if (tree_->tree.number_of_intersected_primitives(Kernel::Ray_3(query, normal)) % 2 == 0)
+    return std::numeric_limits<double>::infinity();
+  double thickness = 0;
+  for (const Kernel::Vector_3& direction : {normal, -normal}) {
+    const auto hit = tree_->tree.first_intersection(Kernel::Ray_3(query, direction));
+    const Point* at = hit ? boost::get<Point>(&hit->first) : nullptr;
+    if (!at) return std::numeric_limits<double>::infinity();
+    thickness += std::sqrt(CGAL::squared_distance(query, *at));
+  }
+  return thickness;
+}
+
 std::vector<char> sharp_edges(const SurfaceMesh& triangles, double angle) {
   CgalMesh m = to_cgal(triangles);
   auto feature = m.add_property_map<CEdge, bool>("e:feature", false).first;

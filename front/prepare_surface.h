@@ -127,6 +127,11 @@ class SurfaceProjector {
   /// does, from the last answer's distance, and the faces meeting the ball about p reaching
   /// `reach` beyond its answer are kept (less far where more than kCapacity meet it).
   Vec3 closest_point(const Vec3& p, SurfaceNeighbourhood& near, double reach) const;
+  /// How thick the part is through p: along the normal of the face closest to p, the distance
+  /// between the faces a line through p hits first on either side — infinity where p is not
+  /// inside (on the surface, or its ray crosses the surface an even number of times) or a side
+  /// hits nothing.
+  double thickness_through(const Vec3& p) const;
 
  private:
   struct Tree;

@@ -28,6 +28,10 @@ constexpr double kGoalMinimum = 0.3;
 // cost (remedy_poor_minimum, mesh_at_size).
 constexpr double kRemedyGain = 0.05;
 
+// The size, as a share of the part's thickness, at which a first layer fits from each side of a
+// thin wall, as the advice for one without layers says (mesh_at_size).
+constexpr double kLayerRoom = 0.7;
+
 // A hex mesh's boundary quads (its boundary face uses) as a triangle surface, each quad split
 // along a diagonal.
 SurfaceMesh boundary_surface(const std::vector<Vec3>& points, const std::vector<FaceUse>& boundary) {
@@ -327,9 +331,20 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
   if (options.shell_only && built == 0)
     throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
                                      "fills the whole part", name, layers.stop_reason));
-  if (built == 0 && options.layers.max_layers < 0)  // with --layers N the warning above says it
+  if (built == 0 && options.layers.max_layers < 0) {  // with --layers N the warning above says it
+    // Where the first layer's fronts meet, a part thinner there than about 1.4 h has no room for
+    // a layer from each side: the size that gives it one, if that is what stopped it (a 30 × 30
+    // × 2 slab has a layer at h 2, not at 2.4; gmsh's tutorial 13 part, a wall 2 thick, at 1.4,
+    // not at 2). A collision where the part is thicker is no matter of size (a chamfered
+    // L-bracket's overlapping pair).
+    std::string advice;
+    if (layers.fronts_meet_near)
+      if (const double t = on_input.thickness_through(*layers.fronts_meet_near); kLayerRoom * t < size)
+        advice = fmt::format(" (the part is {:.3g} thick there: a --size of {:.3g} or less may let a layer form)", t,
+                             kLayerRoom * t);
     base.warnings.push_back(fmt::format("{}: no hex layer follows the surface, every hex is a split "
-                                        "tetrahedron: {}", name, layers.stop_reason));
+                                        "tetrahedron: {}{}", name, layers.stop_reason, advice));
+  }
 
   Raised r = fill_and_raise(base, layers, on_input, curves, options, name, clock, progress, "");
   // Where the fronts came close, the core between them is a thin sheet or tube of tets whose

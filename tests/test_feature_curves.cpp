@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace plaster;
 
@@ -106,6 +107,16 @@ TEST(SurfaceProjector, APointProjectedOntoAFaceInACoordinatePlaneHasItsCoordinat
     EXPECT_EQ(on.near, points.size());
     EXPECT_EQ(on.off, 0u);
   }
+}
+
+TEST(SurfaceProjector, TheThicknessThroughAPointIsTheWallsAlongTheNearestFacesNormal) {
+  const front::SurfaceProjector box(test::faceted_box(10, 7.3, 3.1));
+  EXPECT_NEAR(box.thickness_through(Vec3(4, 3, 0.4)), 3.1, 1e-12);   // nearest face z = 0
+  EXPECT_NEAR(box.thickness_through(Vec3(4, 6.9, 1.5)), 7.3, 1e-12);  // nearest face y = 7.3
+  EXPECT_NEAR(box.thickness_through(Vec3(9.5, 3, 1.5)), 10, 1e-12);   // nearest face x = 10
+  EXPECT_EQ(box.thickness_through(Vec3(4, 3, 3.1)), std::numeric_limits<double>::infinity());   // on it
+  EXPECT_EQ(box.thickness_through(Vec3(4, 3, -0.5)), std::numeric_limits<double>::infinity());  // outside
+  EXPECT_EQ(box.thickness_through(Vec3(14, 3, 1.5)), std::numeric_limits<double>::infinity());
 }
 
 TEST(SurfaceProjector, WhereTooManyFacesAreNearNoneAreKept) {

@@ -659,6 +659,24 @@ TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
               0.01 * ind.volume);
 }
 
+TEST(MeshCommand, APartTooThinForALayerIsToldTheSizeThatGivesItOne) {
+  // A 30 × 30 × 2 slab at h 2.4: the two sides' first fronts cross, so no layer forms; the
+  // warning gives the slab's thickness where they meet and 0.7 of it as a size, and at that size
+  // the slab has a layer.
+  const fs::path input = test::scratch("slab_2.stl");
+  io::write_surface(input, test::faceted_box(30, 30, 2));
+  const auto [r, out, j] = run_mesh(input.string(), "--size 2.4 -q", "slab_coarse");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(j["front"]["layers"].get<int>(), 0) << j["front"];
+  EXPECT_NE(j["warnings"].dump().find("(the part is 2 thick there: a --size of 1.4 or less may let a layer form)"),
+            std::string::npos)
+      << j["warnings"];
+  const auto [r2, out2, j2] = run_mesh(input.string(), "--size 1.4 -q", "slab_advised");
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_GE(j2["front"]["layers"].get<int>(), 1) << j2["front"];
+  expect_valid(check_file(out2));
+}
+
 TEST(MeshCommand, WithoutSizeRetriesSmallerWhereTheDefaultIsTooCoarse) {
   // Two bodies far apart make the default size (from the bounding box) too coarse for the cone's
   // Ø0.6 tip; without --size the mesher must find a size that works and say which.
