@@ -903,8 +903,9 @@ TEST(MeshCommand, ARemedyWhoseMeshReachesTheGoalEndsTheRemedies) {
   for (std::size_t t = 0; t < trials.size(); ++t) {
     const std::string outcome = trials[t]["outcome"].get<std::string>();
     const bool accepted = outcome.empty() || outcome.rfind("a later remedy", 0) == 0;
-    if (accepted && trials[t]["min_scaled_jacobian"].get<double>() >= 0.3)
+    if (accepted && trials[t]["min_scaled_jacobian"].get<double>() >= 0.3) {
       EXPECT_EQ(t + 1, trials.size()) << "a remedy was tried after one that reached 0.3: " << trials;
+    }
   }
   if (trials.front()["kept"].get<bool>()) {
     EXPECT_EQ(trials.front()["remedy"], "short curves smoothed");
