@@ -660,12 +660,13 @@ TEST(MeshCommand, ThinPlateFrontsStopWhereTheirHexesWouldOverlap) {
 }
 
 TEST(MeshCommand, APartTooThinForALayerIsToldTheSizeThatGivesItOne) {
-  // A 30 × 30 × 2 slab at h 2.4: the two sides' first fronts cross, so no layer forms; the
-  // warning gives the slab's thickness where they meet and 0.7 of it as a size, and at that size
-  // the slab has a layer.
+  // A 30 × 30 × 2 slab at h 3: the two sides' first fronts cross (over 100 pairs of faces, in
+  // builds with and without -march=native; at 2.4, near the threshold, one of them had a
+  // layer), so no layer forms; the warning gives the slab's thickness where they meet and 0.7 of
+  // it as a size, and at that size the slab has a layer.
   const fs::path input = test::scratch("slab_2.stl");
   io::write_surface(input, test::faceted_box(30, 30, 2));
-  const auto [r, out, j] = run_mesh(input.string(), "--size 2.4 -q", "slab_coarse");
+  const auto [r, out, j] = run_mesh(input.string(), "--size 3 -q", "slab_coarse");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(j["front"]["layers"].get<int>(), 0) << j["front"];
   EXPECT_NE(j["warnings"].dump().find("(the part is 2 thick there: a --size of 1.4 or less may let a layer form)"),
