@@ -373,9 +373,9 @@ Layers plaster_layers(const PreparedSurface& surface, Front outer, std::vector<V
       c.problem = fmt::format("the fronts would collide (the new front self-intersects: {} pairs of faces, the "
                               "first near {})", crossing.pairs, point_text(crossing.first_near, 4));
       c.meets_near = crossing.first_near;
-    }
-    else if (c.problem.empty() && surfaces_intersect(inner, outer))
+    } else if (c.problem.empty() && surfaces_intersect(inner, outer)) {
       c.problem = "the new front would cross the previous one";
+    }
     // Element level: new hexes overlapping hexes they share no node with (another part of the
     // front, an older layer), from the BVH; the checks above see only the fronts' faces. Counted
     // for every candidate, so the report says how many pairs collided where the front stopped.

@@ -28,8 +28,8 @@ constexpr double kGoalMinimum = 0.3;
 // cost (remedy_poor_minimum, mesh_at_size).
 constexpr double kRemedyGain = 0.05;
 
-// The size, as a share of the part's thickness, at which a first layer fits from each side of a
-// thin wall, as the advice for one without layers says (mesh_at_size).
+// The size, as a share of the part's thickness where the first fronts met, that the warning for
+// a part left without layers by a thin wall advises (mesh_at_size).
 constexpr double kLayerRoom = 0.7;
 
 // A hex mesh's boundary quads (its boundary face uses) as a triangle surface, each quad split
@@ -332,11 +332,11 @@ MeshResult mesh_at_size(const SurfaceMesh& input, const front::SurfaceProjector&
     throw MeshingFailure(fmt::format("{}: no hex layer could be added ({}); without --shell-only the core "
                                      "fills the whole part", name, layers.stop_reason));
   if (built == 0 && options.layers.max_layers < 0) {  // with --layers N the warning above says it
-    // Where the first layer's fronts meet, a part thinner there than about 1.4 h has no room for
-    // a layer from each side: the size that gives it one, if that is what stopped it (a 30 × 30
-    // × 2 slab has a layer at h 2, not at 2.4; gmsh's tutorial 13 part, a wall 2 thick, at 1.4,
-    // not at 2). A collision where the part is thicker is no matter of size (a chamfered
-    // L-bracket's overlapping pair).
+    // Where the first layer's fronts met in a part thinner there than h / kLayerRoom, the two
+    // sides' layers may have had no room: the warning gives the thickness and kLayerRoom of it
+    // as a size (a 30 × 30 × 2 slab has a layer at h 2 but none at 2.4; gmsh's tutorial 13
+    // part, a wall 2.04 thick, none at 2 but one at 1.4). Where the part is thicker a collision
+    // is no matter of size (a chamfered L-bracket's overlapping hexes at a chamfer).
     std::string advice;
     if (layers.fronts_meet_near)
       if (const double t = on_input.thickness_through(*layers.fronts_meet_near); kLayerRoom * t < size)
